@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(cesf VERSION 0.1.0 LANGUAGES CXX C)
+
+# Release by default: this is a numerical code, and its tests run real problems.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CESF_WERROR "Treat warnings as errors" OFF)
+option(CESF_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+
+add_compile_options(-Wall -Wextra)
+if(CESF_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# --- Dependencies (Debian packages; see deps/debian-packages.txt) -------------
+find_package(MPI REQUIRED COMPONENTS C CXX)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "cesf needs the MPI build of HDF5 (Debian: libhdf5-openmpi-dev)")
+endif()
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+# Debian 12 ships Catch2 v2 (header-only): tests include <catch2/catch.hpp>.
+find_package(Catch2 2 REQUIRED)
+
+# --- Version ------------------------------------------------------------------
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE CESF_GIT_DESCRIBE
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CESF_GIT_DESCRIBE)
+  set(CESF_GIT_DESCRIBE "unknown")
+endif()
+configure_file(src/core/Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ONLY)
+
+# --- The library: every source under src/ except the executable's main ---------
+file(GLOB_RECURSE CESF_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER CESF_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+add_library(cesf_lib STATIC ${CESF_SOURCES})
+target_include_directories(cesf_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(cesf_lib SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(cesf_lib PUBLIC ${HDF5_DEFINITIONS})
+target_link_libraries(cesf_lib PUBLIC MPI::MPI_CXX ${HDF5_C_LIBRARIES} Eigen3::Eigen GSL::gsl
+  fmt::fmt CLI11::CLI11 PkgConfig::TOMLPP)
+
+add_executable(cesf src/app/main.cpp)
+target_link_libraries(cesf PRIVATE cesf_lib)
+
+# --- Tests ----------------------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)
+
+# --- Benchmarks -----------------------------------------------------------------
+if(CESF_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,141 @@
+#pragma once
+/// \file FArray.hpp
+/// \brief FArray<D>: field data on a box (box x components), and its light views.
+///
+/// Storage is component-major with i fastest (Fortran order): the index of
+/// (i, j, k, n) is ((n*nz + k-klo)*ny + j-jlo)*nx + i-ilo. This is the order of the
+/// Chombo HDF5 plotfile, so output is a copy, not a transpose.
+
+#include <cstddef>
+#include <vector>
+
+#include "core/Real.hpp"
+#include "grid/Box.hpp"
+
+namespace cesf {
+
+/// A light, non-owning view of box x components data, indexed (i, j, k, n) in every
+/// dimension (j, k are 0 when D < 2, 3), in the AMReX Array4 style. Kernels take
+/// views by value; the unit-stride index i belongs in the innermost loop.
+template <typename T>
+struct ArrayView {
+  T* p = nullptr;
+  int lo[3] = {0, 0, 0};
+  int hi[3] = {-1, -1, -1};
+  std::ptrdiff_t sj = 0, sk = 0, sn = 0;  // strides of j, k and the component
+  int ncomp = 0;
+
+  /// A view of mutable data converts to a view of const data.
+  operator ArrayView<const T>() const {
+    ArrayView<const T> c;
+    c.p = p;
+    for (int d = 0; d < 3; ++d) { c.lo[d] = lo[d]; c.hi[d] = hi[d]; }
+    c.sj = sj; c.sk = sk; c.sn = sn; c.ncomp = ncomp;
+    return c;
+  }
+
+  T& operator()(int i, int j, int k, int n = 0) const {
+    return p[(i - lo[0]) + (j - lo[1]) * sj + (k - lo[2]) * sk + n * sn];
+  }
+  bool contains(int i, int j, int k) const {
+    return i >= lo[0] && i <= hi[0] && j >= lo[1] && j <= hi[1] && k >= lo[2] && k <= hi[2];
+  }
+  /// Pointer to the start of row (j, k) of component n, indexed by i - lo[0].
+  T* row(int j, int k, int n = 0) const { return p + (j - lo[1]) * sj + (k - lo[2]) * sk + n * sn; }
+};
+
+using View = ArrayView<Real>;
+using ConstView = ArrayView<const Real>;
+
+/// Low and high corners of a box padded to three directions (unused ones are 0..0).
+template <int D>
+inline void boxBounds3(const Box<D>& b, int lo[3], int hi[3]) {
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = d < D ? b.lo(d) : 0;
+    hi[d] = d < D ? b.hi(d) : 0;
+  }
+}
+
+/// Calls f(i, j, k) for every point of `b`, i innermost (unit stride).
+template <int D, typename F>
+inline void forEachCell(const Box<D>& b, F&& f) {
+  if (b.empty()) return;
+  int lo[3], hi[3];
+  boxBounds3(b, lo, hi);
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) f(i, j, k);
+}
+
+/// Field data: `ncomp` components on the points of a box (cells or faces).
+template <int D>
+class FArray {
+ public:
+  FArray() = default;
+  FArray(const Box<D>& box, int ncomp, Real init = 0.0) { define(box, ncomp, init); }
+
+  void define(const Box<D>& box, int ncomp, Real init = 0.0) {
+    box_ = box;
+    ncomp_ = ncomp;
+    data_.assign(static_cast<std::size_t>(box.numPts()) * static_cast<std::size_t>(ncomp), init);
+  }
+
+  const Box<D>& box() const { return box_; }
+  int nComp() const { return ncomp_; }
+  std::size_t size() const { return data_.size(); }
+  Real* data() { return data_.data(); }
+  const Real* data() const { return data_.data(); }
+
+  View view() { return makeView<Real>(data_.data()); }
+  ConstView view() const { return makeView<const Real>(data_.data()); }
+  ConstView constView() const { return view(); }
+
+  Real& operator()(const IntVect<D>& p, int n = 0) { return data_[offset(p, n)]; }
+  Real operator()(const IntVect<D>& p, int n = 0) const { return data_[offset(p, n)]; }
+
+  void setVal(Real x) { std::fill(data_.begin(), data_.end(), x); }
+  void setVal(Real x, const Box<D>& region, int n0, int nc) {
+    View v = view();
+    forEachCell(region & box_, [&](int i, int j, int k) {
+      for (int n = n0; n < n0 + nc; ++n) v(i, j, k, n) = x;
+    });
+  }
+  /// Copies components [sc, sc+nc) of `src` on `region` into [dc, dc+nc) here.
+  void copy(const FArray& src, const Box<D>& region, int sc, int dc, int nc) {
+    View d = view();
+    ConstView s = src.view();
+    const Box<D> r = region & box_ & src.box();
+    for (int n = 0; n < nc; ++n)
+      forEachCell(r, [&](int i, int j, int k) { d(i, j, k, dc + n) = s(i, j, k, sc + n); });
+  }
+
+  /// Linear index of (p, n) in the storage.
+  std::size_t offset(const IntVect<D>& p, int n) const {
+    std::size_t off = 0, stride = 1;
+    for (int d = 0; d < D; ++d) {
+      off += static_cast<std::size_t>(p[d] - box_.lo(d)) * stride;
+      stride *= static_cast<std::size_t>(box_.size(d));
+    }
+    return off + static_cast<std::size_t>(n) * stride;
+  }
+
+ private:
+  template <typename T>
+  ArrayView<T> makeView(T* p) const {
+    ArrayView<T> a;
+    a.p = p;
+    boxBounds3(box_, a.lo, a.hi);
+    const std::ptrdiff_t nx = a.hi[0] - a.lo[0] + 1, ny = a.hi[1] - a.lo[1] + 1, nz = a.hi[2] - a.lo[2] + 1;
+    a.sj = nx;
+    a.sk = nx * ny;
+    a.sn = nx * ny * nz;
+    a.ncomp = ncomp_;
+    return a;
+  }
+
+  Box<D> box_;
+  int ncomp_ = 0;
+  std::vector<Real> data_;
+};
+
+}  // namespace cesf

@@ -1,0 +1,3 @@
+// Grid templates for D = 3.
+#include "grid/Instantiate.hpp"
+CESF_INSTANTIATE_GRID(3)

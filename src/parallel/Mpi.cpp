@@ -1,0 +1,74 @@
+#include "parallel/Mpi.hpp"
+
+#include "core/Error.hpp"
+
+namespace cesf::mpi {
+
+namespace {
+MPI_Comm g_comm = MPI_COMM_WORLD;
+}
+
+MPI_Comm comm() { return g_comm; }
+void setComm(MPI_Comm c) { g_comm = c; }
+
+int rank() {
+  int r = 0;
+  MPI_Comm_rank(g_comm, &r);
+  return r;
+}
+int size() {
+  int s = 1;
+  MPI_Comm_size(g_comm, &s);
+  return s;
+}
+
+Environment::Environment(int* argc, char*** argv) {
+  int init = 0;
+  MPI_Initialized(&init);
+  if (!init) {
+    MPI_Init(argc, argv);
+    owns_ = true;
+  }
+}
+Environment::~Environment() {
+  int fin = 0;
+  MPI_Finalized(&fin);
+  if (owns_ && !fin) MPI_Finalize();
+}
+
+Real allMin(Real x) {
+  Real r = x;
+  MPI_Allreduce(&x, &r, 1, MPI_DOUBLE, MPI_MIN, g_comm);
+  return r;
+}
+Real allMax(Real x) {
+  Real r = x;
+  MPI_Allreduce(&x, &r, 1, MPI_DOUBLE, MPI_MAX, g_comm);
+  return r;
+}
+long allSumInt(long x) {
+  long r = x;
+  MPI_Allreduce(&x, &r, 1, MPI_LONG, MPI_SUM, g_comm);
+  return r;
+}
+
+std::vector<Real> orderedSum(const std::vector<int>& ids, const std::vector<std::vector<Real>>& values,
+                             int nItems, int width) {
+  CESF_REQUIRE(ids.size() == values.size(), "orderedSum: ids and values differ in length");
+  // Step 1. Every rank writes its items into a zeroed table of all items.
+  std::vector<Real> table(static_cast<std::size_t>(nItems) * width, 0.0);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    CESF_REQUIRE(static_cast<int>(values[i].size()) == width, "orderedSum: wrong width");
+    for (int w = 0; w < width; ++w) table[static_cast<std::size_t>(ids[i]) * width + w] = values[i][w];
+  }
+  // Step 2. Combine: each item is owned by exactly one rank, so a sum of one
+  // non-zero term and zeros is exact whatever the reduction order.
+  MPI_Allreduce(MPI_IN_PLACE, table.data(), static_cast<int>(table.size()), MPI_DOUBLE, MPI_SUM, g_comm);
+  // Step 3. Sum in item order: the same sequence of additions on any rank count.
+  std::vector<Real> total(width, 0.0);
+  for (int it = 0; it < nItems; ++it)
+    for (int w = 0; w < width; ++w) total[w] += table[static_cast<std::size_t>(it) * width + w];
+  return total;
+}
+
+}  // namespace cesf::mpi

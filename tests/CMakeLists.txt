@@ -1,0 +1,31 @@
+include(Catch)
+# NOTE: Catch2 is v2 on Debian 12: write `#include <catch2/catch.hpp>` (not the v3
+# headers). The serial binary's main is tests/unit/main.cpp; the MPI one's is tests/mpi/main.cpp.
+
+# Serial unit tests: every tests/unit/*.cpp goes into one binary.
+file(GLOB CESF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(cesf_tests ${CESF_UNIT_TESTS})
+target_link_libraries(cesf_tests PRIVATE cesf_lib Catch2::Catch2)
+target_compile_definitions(cesf_tests PRIVATE
+  CESF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CESF_BINARY_DIR="${CMAKE_BINARY_DIR}")
+catch_discover_tests(cesf_tests)
+
+# MPI tests: tests/mpi/*.cpp, one binary with its own main (MPI_Init), run on 1 and 2 ranks.
+file(GLOB CESF_MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
+add_executable(cesf_mpi_tests ${CESF_MPI_TESTS})
+target_link_libraries(cesf_mpi_tests PRIVATE cesf_lib Catch2::Catch2)
+target_compile_definitions(cesf_mpi_tests PRIVATE
+  CESF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CESF_BINARY_DIR="${CMAKE_BINARY_DIR}")
+foreach(np 1 2)
+  add_test(NAME mpi_np${np}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe --allow-run-as-root
+            $<TARGET_FILE:cesf_mpi_tests>)
+  set_tests_properties(mpi_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600
+    ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
+
+# Integration tests: scripts and whole runs of the cesf executable.
+file(GLOB CESF_INTEGRATION CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cmake)
+foreach(f ${CESF_INTEGRATION})
+  include(${f})
+endforeach()

@@ -1,0 +1,90 @@
+// Unit tests of the box calculus (IntVect, Box) and of FArray views.
+#include <catch2/catch.hpp>
+
+#include "grid/Box.hpp"
+#include "grid/FArray.hpp"
+
+using namespace cesf;
+
+TEST_CASE("Box: size, contains, intersect", "[grid][box]") {
+  Box<2> a({0, 0}, {7, 3});
+  CHECK(a.numPts() == 32);
+  CHECK(a.size(0) == 8);
+  CHECK(a.contains(IntVect<2>{7, 3}));
+  CHECK_FALSE(a.contains(IntVect<2>{8, 0}));
+  Box<2> b({4, 2}, {10, 10});
+  const Box<2> c = a & b;
+  CHECK(c == Box<2>({4, 2}, {7, 3}));
+  CHECK(a.intersects(b));
+  CHECK_FALSE(a.intersects(Box<2>({8, 0}, {9, 3})));
+  CHECK(Box<2>().empty());
+  CHECK((a & Box<2>({20, 20}, {21, 21})).empty());
+  CHECK((a & Box<2>({20, 20}, {21, 21})).numPts() == 0);
+}
+
+TEST_CASE("Box: grow and shift", "[grid][box]") {
+  Box<3> a({0, 0, 0}, {3, 3, 3});
+  CHECK(grow(a, 2) == Box<3>({-2, -2, -2}, {5, 5, 5}));
+  CHECK(grow(grow(a, 2), -2) == a);
+  Box<3> b = a;
+  b.grow(1, 3);
+  CHECK(b == Box<3>({0, -3, 0}, {3, 6, 3}));
+  CHECK(shift(a, IntVect<3>{1, -1, 2}) == Box<3>({1, -1, 2}, {4, 2, 5}));
+  CHECK(a.adjCellLo(0, 2) == Box<3>({-2, 0, 0}, {-1, 3, 3}));
+  CHECK(a.adjCellHi(2, 1) == Box<3>({0, 0, 4}, {3, 3, 4}));
+}
+
+TEST_CASE("Box: refine and coarsen, negative indices included", "[grid][box]") {
+  Box<2> a({-3, -1}, {2, 4});
+  const Box<2> f = refine(a, 4);
+  CHECK(f == Box<2>({-12, -4}, {11, 19}));
+  CHECK(coarsen(f, 4) == a);
+  // Coarsening covers: any fine box lies inside the refinement of its coarsening.
+  Box<2> odd({-5, 3}, {6, 7});
+  CHECK(refine(coarsen(odd, 2), 2).contains(odd));
+  CHECK(coarsen(odd, 2) == Box<2>({-3, 1}, {3, 3}));
+  CHECK(floorDiv(-1, 2) == -1);
+  CHECK(floorDiv(-2, 2) == -1);
+  CHECK(floorDiv(-3, 2) == -2);
+}
+
+TEST_CASE("Box: face boxes", "[grid][box]") {
+  Box<2> a({0, 0}, {3, 1});
+  const Box<2> fx = surroundingNodes(a, 0);
+  CHECK(fx.numPts() == 5 * 2);
+  CHECK(fx.isNode(0));
+  CHECK_FALSE(fx.isNode(1));
+  CHECK(enclosedCells(fx, 0) == a);
+  // Faces refine onto the coincident fine faces: 4 coarse faces -> 4*2+1 fine ones.
+  CHECK(refine(fx, 2).size(0) == 9);
+  CHECK(coarsen(refine(fx, 2), 2) == fx);
+}
+
+TEST_CASE("FArray: Fortran order, component-major, views", "[grid][farray]") {
+  Box<3> b({1, 2, 3}, {4, 4, 4});
+  FArray<3> f(b, 2);
+  View v = f.view();
+  forEachCell(b, [&](int i, int j, int k) {
+    v(i, j, k, 0) = i + 10 * j + 100 * k;
+    v(i, j, k, 1) = -(i + 10 * j + 100 * k);
+  });
+  // i is the unit stride, then j, then k, then the component.
+  CHECK(f.data()[0] == 1 + 20 + 300);
+  CHECK(f.data()[1] == 2 + 20 + 300);
+  CHECK(f.data()[4] == 1 + 30 + 300);
+  CHECK(f.data()[4 * 3] == 1 + 20 + 400);
+  CHECK(f.data()[4 * 3 * 2] == -(1 + 20 + 300));
+  CHECK(f(IntVect<3>{3, 4, 4}, 1) == -(3 + 40 + 400));
+  CHECK(&v(2, 3, 4, 1) == &f(IntVect<3>{2, 3, 4}, 1));
+  // A 1D view ignores j, k (they are 0).
+  FArray<1> g(Box<1>({-2}, {2}), 1);
+  g.view()(-2, 0, 0) = 5;
+  CHECK(g.data()[0] == 5);
+}
+
+TEST_CASE("FArray: copy on a region", "[grid][farray]") {
+  FArray<2> a(Box<2>({0, 0}, {3, 3}), 2, 1.0), b(Box<2>({2, 2}, {5, 5}), 1, 0.0);
+  b.copy(a, Box<2>({0, 0}, {9, 9}), 1, 0, 1);
+  CHECK(b(IntVect<2>{3, 3}) == 1.0);
+  CHECK(b(IntVect<2>{4, 3}) == 0.0);
+}
