@@ -40,8 +40,15 @@ class BoxLayout {
 
   /// Boxes sorted along the Morton curve of their lower corners (stable, deterministic).
   static void mortonSort(std::vector<Box<D>>& boxes);
-  /// Owners for boxes in curve order: contiguous runs of about equal cell count.
+  /// Owners for boxes in curve order: contiguous runs of about equal cell count
+  /// (see `distributeWeighted`, with each box weighted by its cells).
   static std::vector<int> distribute(const std::vector<Box<D>>& boxes, int nRanks);
+  /// Owners for items in curve order with the given costs (>= 0): non-decreasing
+  /// owners (contiguous runs) by the midpoint rule, so that each rank's total differs
+  /// from total/nRanks by less than the largest weight; and every rank owns at least
+  /// one item when there are at least nRanks items (which may override the balance
+  /// bound when one item outweighs several ranks' shares).
+  static std::vector<int> distributeWeighted(const std::vector<double>& weights, int nRanks);
 
  private:
   ProblemDomain<D> domain_;

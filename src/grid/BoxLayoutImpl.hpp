@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "core/Error.hpp"
+#include "grid/FArray.hpp"
 
 namespace cesf {
 
@@ -55,9 +56,19 @@ BoxLayout<D>::BoxLayout(const ProblemDomain<D>& domain, std::vector<Box<D>> boxe
     : domain_(domain), boxes_(std::move(boxes)), owners_(std::move(owners)) {
   CESF_REQUIRE(boxes_.size() == owners_.size(), "BoxLayout: one owner per box");
   for (std::size_t a = 0; a < boxes_.size(); ++a) {
+    CESF_REQUIRE(!boxes_[a].empty() && boxes_[a].isCellCentred(), "BoxLayout: boxes must be non-empty cell boxes");
     CESF_REQUIRE(domain_.box().contains(boxes_[a]), "BoxLayout: box outside the domain");
-    for (std::size_t b = a + 1; b < boxes_.size(); ++b)
-      CESF_REQUIRE(!boxes_[a].intersects(boxes_[b]), "BoxLayout: boxes overlap");
+    CESF_REQUIRE(owners_[a] >= 0, "BoxLayout: negative owner rank");
+  }
+  // Disjointness by sort and sweep along direction 0: after sorting by lo(0), box a
+  // can only meet the boxes that start before it ends. O(n log n + overlaps-in-x).
+  std::vector<int> order(boxes_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return boxes_[a].lo(0) < boxes_[b].lo(0); });
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    const Box<D>& ba = boxes_[order[a]];
+    for (std::size_t b = a + 1; b < order.size() && boxes_[order[b]].lo(0) <= ba.hi(0); ++b)
+      CESF_REQUIRE(!ba.intersects(boxes_[order[b]]), "BoxLayout: boxes overlap");
   }
 }
 
@@ -90,18 +101,44 @@ void BoxLayout<D>::mortonSort(std::vector<Box<D>>& boxes) {
 
 template <int D>
 std::vector<int> BoxLayout<D>::distribute(const std::vector<Box<D>>& boxes, int nRanks) {
-  // Box b goes to the rank whose share of the cumulative cell count contains the
-  // middle of b: contiguous runs of the curve, balanced by cells.
-  std::vector<int> owners(boxes.size(), 0);
-  std::int64_t total = 0;
-  for (const auto& b : boxes) total += b.numPts();
-  std::int64_t before = 0;
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const std::int64_t mid2 = 2 * before + boxes[i].numPts();  // twice the midpoint
-    int r = static_cast<int>((mid2 * nRanks) / (2 * std::max<std::int64_t>(total, 1)));
-    owners[i] = std::min(r, nRanks - 1);
-    before += boxes[i].numPts();
+  std::vector<double> w(boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i) w[i] = static_cast<double>(boxes[i].numPts());
+  return distributeWeighted(w, nRanks);
+}
+
+template <int D>
+std::vector<int> BoxLayout<D>::distributeWeighted(const std::vector<double>& weights, int nRanks) {
+  CESF_REQUIRE(nRanks >= 1, "BoxLayout::distribute: nRanks must be positive");
+  const int n = static_cast<int>(weights.size());
+  std::vector<int> owners(weights.size(), 0);
+  if (n == 0) return owners;
+  // Step 1. Item i goes to the rank whose share [r T/R, (r+1) T/R) of the cumulative
+  // weight T contains the middle of item i: contiguous runs of the curve, and each
+  // rank's load differs from T/R by less than the largest item.
+  double total = 0;
+  for (double w : weights) {
+    CESF_REQUIRE(w >= 0, "BoxLayout::distribute: negative weight");
+    total += w;
   }
+  double before = 0;
+  for (int i = 0; i < n; ++i) {
+    const double mid = before + 0.5 * weights[i];
+    const int r = total > 0 ? static_cast<int>(mid * nRanks / total) : static_cast<int>((i * static_cast<long>(nRanks)) / n);
+    owners[i] = std::clamp(r, 0, nRanks - 1);
+    before += weights[i];
+  }
+  if (n < nRanks) return owners;
+  // Step 2. With at least one item per rank, no rank may be left empty (a very heavy
+  // item can make the midpoint rule skip a rank): the first item of rank r is moved
+  // into [first(r-1) + 1, n - (nRanks - r)], which keeps the runs contiguous and
+  // changes nothing when every rank already has an item.
+  std::vector<int> first(nRanks + 1, n);
+  for (int i = n - 1; i >= 0; --i) first[owners[i]] = i;
+  for (int r = nRanks - 1; r >= 0; --r) first[r] = std::min(first[r], first[r + 1]);
+  first[0] = 0;
+  for (int r = 1; r < nRanks; ++r) first[r] = std::clamp(first[r], first[r - 1] + 1, n - (nRanks - r));
+  for (int r = 0; r < nRanks; ++r)
+    for (int i = first[r]; i < first[r + 1]; ++i) owners[i] = r;
   return owners;
 }
 

@@ -24,6 +24,13 @@ struct CopyOp {
 /// once from the layout, identically on every rank, and split into the copies this
 /// rank does locally, the messages it sends and those it receives — each grouped by
 /// peer rank and ordered by op index, so that packing and unpacking agree.
+///
+/// The ops are those of the plain loop "for dst, for src, for image: the grown dst
+/// box meets the shifted src box" in that order (dst, then src, then image in
+/// `periodicShifts` order), but found through a bucket grid in
+/// O(boxes x neighbours). Every ghost cell in the domain or a periodic image of it
+/// gets exactly one op, also for boxes narrower than the ghost width and for ghost
+/// widths larger than a periodic domain length.
 template <int D>
 class Copier {
  public:
@@ -41,6 +48,11 @@ class Copier {
   const std::vector<Peer>& recvs() const { return recvs_; }
   /// Every op of the whole layout (for tests).
   const std::vector<CopyOp<D>>& allOps() const { return all_; }
+
+  /// The periodic image shifts that can reach a ghost cell: every multiple of the
+  /// domain length up to ceil(ghost/L) lengths in each periodic direction (0 in the
+  /// others), in forEachCell order (direction 0 fastest); the zero shift included.
+  static std::vector<IntVect<D>> periodicShifts(const ProblemDomain<D>& dom, const IntVect<D>& ghost);
 
  private:
   std::vector<CopyOp<D>> all_, local_;

@@ -6,6 +6,7 @@
 /// (i, j, k, n) is ((n*nz + k-klo)*ny + j-jlo)*nx + i-ilo. This is the order of the
 /// Chombo HDF5 plotfile, so output is a copy, not a transpose.
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 

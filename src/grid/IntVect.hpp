@@ -4,6 +4,7 @@
 
 #include <array>
 #include <algorithm>
+#include <initializer_list>
 #include <cstdint>
 #include <ostream>
 

@@ -47,7 +47,9 @@ class LevelData {
   void setVal(Real x) {
     for (auto& f : data_) f.setVal(x);
   }
-  /// Fills ghost cells of components [c0, c0+nc) from neighbouring valid cells.
+  /// Fills ghost cells of components [c0, c0+nc) from neighbouring valid cells;
+  /// the other components are untouched. Collective: every rank of the
+  /// communicator calls it (also a rank that owns no box).
   void exchange(int c0, int nc);
   void exchange() { exchange(0, ncomp_); }
   /// The cached plan (built on first use).
@@ -63,7 +65,9 @@ class LevelData {
 };
 
 /// The valid cells of the whole level gathered onto `root` as one FArray on the
-/// domain box (empty on the other ranks). For tests, line-outs and small outputs.
+/// domain box (empty on the other ranks; cells no box covers are 0). Collective:
+/// every rank calls it, also ranks that own no box. For tests, line-outs and small
+/// outputs.
 template <int D>
 FArray<D> gatherToRoot(const LevelData<D>& ld, int root = 0);
 

@@ -4,6 +4,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstdint>
 
 #include "grid/CopierImpl.hpp"
 #include "grid/LevelData.hpp"
@@ -14,6 +15,10 @@ namespace cesf {
 template <int D>
 LevelData<D>::LevelData(const BoxLayout<D>& layout, int ncomp, const IntVect<D>& ghost, Real init)
     : layout_(layout), ncomp_(ncomp), ghost_(ghost) {
+  CESF_REQUIRE(ncomp >= 0 && ghost.allGE(IntVect<D>::zero()), "LevelData: negative ncomp or ghost width");
+  const int np = mpi::size();
+  for (int b = 0; b < layout_.size(); ++b)
+    CESF_REQUIRE(layout_.owner(b) < np, "LevelData: a box is owned by a rank outside the communicator");
   local_ = layout_.boxesOf(mpi::rank());
   data_.resize(local_.size());
   for (std::size_t l = 0; l < local_.size(); ++l) data_[l].define(grow(layout_.box(local_[l]), ghost_), ncomp_, init);
@@ -35,20 +40,58 @@ namespace detail {
 /// Packs components [c0, c0+nc) of `src` on `region` (component-major, i fastest).
 template <int D>
 inline Real* pack(const FArray<D>& src, const Box<D>& region, int c0, int nc, Real* out) {
+  if (region.empty()) return out;
   ConstView s = src.view();
-  for (int n = c0; n < c0 + nc; ++n) forEachCell(region, [&](int i, int j, int k) { *out++ = s(i, j, k, n); });
+  int lo[3], hi[3];
+  boxBounds3(region, lo, hi);
+  const int nx = hi[0] - lo[0] + 1;
+  for (int n = c0; n < c0 + nc; ++n)
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j) {
+        const Real* r = s.row(j, k, n) + (lo[0] - s.lo[0]);
+        out = std::copy(r, r + nx, out);
+      }
   return out;
 }
+/// Unpacks what `pack` wrote for `region` into components [c0, c0+nc) of `dst`.
 template <int D>
 inline const Real* unpack(FArray<D>& dst, const Box<D>& region, int c0, int nc, const Real* in) {
+  if (region.empty()) return in;
   View d = dst.view();
-  for (int n = c0; n < c0 + nc; ++n) forEachCell(region, [&](int i, int j, int k) { d(i, j, k, n) = *in++; });
+  int lo[3], hi[3];
+  boxBounds3(region, lo, hi);
+  const int nx = hi[0] - lo[0] + 1;
+  for (int n = c0; n < c0 + nc; ++n)
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j) {
+        std::copy(in, in + nx, d.row(j, k, n) + (lo[0] - d.lo[0]));
+        in += nx;
+      }
   return in;
+}
+/// dst(p, n) = src(p - shift, n) for p in `region` and n in [c0, c0+nc).
+template <int D>
+inline void copyShifted(FArray<D>& dst, const FArray<D>& src, const Box<D>& region, const IntVect<D>& shift, int c0,
+                        int nc) {
+  if (region.empty()) return;
+  View d = dst.view();
+  ConstView s = src.view();
+  int lo[3], hi[3], sh[3] = {0, 0, 0};
+  boxBounds3(region, lo, hi);
+  for (int dd = 0; dd < D; ++dd) sh[dd] = shift[dd];
+  const int nx = hi[0] - lo[0] + 1;
+  for (int n = c0; n < c0 + nc; ++n)
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j) {
+        const Real* r = s.row(j - sh[1], k - sh[2], n) + (lo[0] - sh[0] - s.lo[0]);
+        std::copy(r, r + nx, d.row(j, k, n) + (lo[0] - d.lo[0]));
+      }
 }
 }  // namespace detail
 
 template <int D>
 void LevelData<D>::exchange(int c0, int nc) {
+  CESF_REQUIRE(c0 >= 0 && nc >= 0 && c0 + nc <= ncomp_, "LevelData::exchange: component range out of bounds");
   const Copier<D>& cp = copier();
   MPI_Comm comm = mpi::comm();
   const int tag = 7101;
@@ -57,30 +100,21 @@ void LevelData<D>::exchange(int c0, int nc) {
   std::vector<MPI_Request> rreq(cp.recvs().size()), sreq(cp.sends().size());
   for (std::size_t p = 0; p < cp.recvs().size(); ++p) {
     rbuf[p].resize(cp.recvs()[p].cells * nc);
+    CESF_REQUIRE(rbuf[p].size() <= static_cast<std::size_t>(INT32_MAX), "LevelData::exchange: message too large");
     MPI_Irecv(rbuf[p].data(), static_cast<int>(rbuf[p].size()), MPI_DOUBLE, cp.recvs()[p].rank, tag, comm, &rreq[p]);
   }
-  // Step 2. Pack and send; the source cells are the dst region shifted back.
+  // Step 2. Pack and send; the source cells are the dst region shifted back, packed
+  // in the dst region's order so the receiver unpacks cell for cell.
   for (std::size_t p = 0; p < cp.sends().size(); ++p) {
     sbuf[p].resize(cp.sends()[p].cells * nc);
+    CESF_REQUIRE(sbuf[p].size() <= static_cast<std::size_t>(INT32_MAX), "LevelData::exchange: message too large");
     Real* out = sbuf[p].data();
-    for (const auto& op : cp.sends()[p].ops) {
-      // Pack in the dst region's order: the receiver unpacks cell for cell.
-      const FArray<D>& src = data_[localIndex(op.src)];
-      ConstView s = src.view();
-      for (int n = c0; n < c0 + nc; ++n)
-        forEachCell(op.srcRegion(), [&](int i, int j, int k) { *out++ = s(i, j, k, n); });
-    }
+    for (const auto& op : cp.sends()[p].ops) out = detail::pack(data_[localIndex(op.src)], op.srcRegion(), c0, nc, out);
     MPI_Isend(sbuf[p].data(), static_cast<int>(sbuf[p].size()), MPI_DOUBLE, cp.sends()[p].rank, tag, comm, &sreq[p]);
   }
   // Step 3. Local copies while the messages travel.
-  for (const auto& op : cp.localOps()) {
-    View d = data_[localIndex(op.dst)].view();
-    ConstView s = data_[localIndex(op.src)].view();
-    int sh[3] = {0, 0, 0};
-    for (int dd = 0; dd < D; ++dd) sh[dd] = op.shift[dd];
-    for (int n = c0; n < c0 + nc; ++n)
-      forEachCell(op.dstRegion, [&](int i, int j, int k) { d(i, j, k, n) = s(i - sh[0], j - sh[1], k - sh[2], n); });
-  }
+  for (const auto& op : cp.localOps())
+    detail::copyShifted(data_[localIndex(op.dst)], data_[localIndex(op.src)], op.dstRegion, op.shift, c0, nc);
   // Step 4. Unpack each message as it arrives.
   for (std::size_t done = 0; done < cp.recvs().size(); ++done) {
     int p = MPI_UNDEFINED;
@@ -104,6 +138,7 @@ FArray<D> gatherToRoot(const LevelData<D>& ld, int root) {
     detail::pack(ld[l], b, 0, nc, mine.data() + at);
   }
   std::vector<int> counts(np, 0), displs(np, 0);
+  CESF_REQUIRE(ld.layout().numCells() * nc <= INT32_MAX, "gatherToRoot: level too large to gather");
   for (int b = 0; b < ld.layout().size(); ++b)
     counts[ld.layout().owner(b)] += static_cast<int>(ld.layout().box(b).numPts() * nc);
   for (int r = 1; r < np; ++r) displs[r] = displs[r - 1] + counts[r - 1];

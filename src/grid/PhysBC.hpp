@@ -31,8 +31,11 @@ const char* toString(BCKind k);
 struct Parity {
   /// sign(d): the sign of the mirrored value for a face normal to direction d.
   std::function<int(int d)> sign = [](int) { return 1; };
+  /// Even under every mirror (density, energy, volume fraction).
   static Parity scalar() { return {}; }
+  /// Component a of a vector: odd under the mirror normal to a, even otherwise.
   static Parity vector(int a) { return {[a](int d) { return d == a ? -1 : 1; }}; }
+  /// Component (a, b) of a rank-2 tensor: odd when exactly one of a, b is normal.
   static Parity tensor(int a, int b) { return {[a, b](int d) { return ((a == d) != (b == d)) ? -1 : 1; }}; }
 };
 
@@ -45,15 +48,24 @@ template <int D>
 class PhysBC {
  public:
   PhysBC() = default;
-  /// kinds[d][0] is the low face of direction d, kinds[d][1] the high face.
+  /// kinds[d][0] is the low face of direction d, kinds[d][1] the high face;
+  /// `parity[n]` is how component n mirrors (empty: every component a scalar).
+  /// Throws InputError when only one face of a direction is periodic.
   PhysBC(const std::array<std::array<BCKind, 2>, D>& kinds, std::vector<Parity> parity)
-      : kinds_(kinds), parity_(std::move(parity)) {}
+      : kinds_(kinds), parity_(std::move(parity)) {
+    for (int d = 0; d < D; ++d)
+      if ((kinds_[d][0] == BCKind::Periodic) != (kinds_[d][1] == BCKind::Periodic))
+        throw InputError("boundary conditions: direction " + std::to_string(d) +
+                         " is periodic on one face only (both faces must be periodic, or neither)");
+  }
 
   BCKind kind(int d, int side) const { return kinds_[d][side]; }
   /// The periodicity these kinds imply (for the ProblemDomain).
   std::array<bool, D> periodicity() const;
 
-  /// Fills ghost cells of every local box of `ld` that lie beyond a non-periodic face.
+  /// Fills ghost cells of every local box of `ld` that lie beyond a non-periodic face
+  /// (and no others), including those of boxes that do not touch the face but whose
+  /// ghost region reaches past it. The domain's periodicity must match the kinds.
   void fill(LevelData<D>& ld) const;
   /// The same for one FArray whose valid box is `valid` (exposed for tests).
   void fill(FArray<D>& f, const Box<D>& valid, const ProblemDomain<D>& dom) const;

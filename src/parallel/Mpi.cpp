@@ -59,6 +59,7 @@ std::vector<Real> orderedSum(const std::vector<int>& ids, const std::vector<std:
   std::vector<Real> table(static_cast<std::size_t>(nItems) * width, 0.0);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     CESF_REQUIRE(static_cast<int>(values[i].size()) == width, "orderedSum: wrong width");
+    CESF_REQUIRE(ids[i] >= 0 && ids[i] < nItems, "orderedSum: item id out of range");
     for (int w = 0; w < width; ++w) table[static_cast<std::size_t>(ids[i]) * width + w] = values[i][w];
   }
   // Step 2. Combine: each item is owned by exactly one rank, so a sum of one

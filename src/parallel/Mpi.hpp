@@ -13,9 +13,13 @@ namespace cesf::mpi {
 
 /// The communicator of the run (MPI_COMM_WORLD unless set otherwise).
 MPI_Comm comm();
+/// Makes `c` the communicator of every later call (grid, I/O, reductions).
 void setComm(MPI_Comm c);
+/// This process's rank in `comm()`.
 int rank();
+/// Number of ranks of `comm()`.
 int size();
+/// True on rank 0 of `comm()`.
 inline bool isRoot() { return rank() == 0; }
 
 /// Initializes MPI if nobody has, and finalizes it in the destructor if it did.
@@ -33,13 +37,16 @@ class Environment {
 /// Global minimum and maximum (exact, so deterministic).
 Real allMin(Real x);
 Real allMax(Real x);
+/// Global sum of an integer (exact, so deterministic).
 long allSumInt(long x);
 
 /// Deterministic global sum of per-item partial values: `values[i]` is the
 /// contribution of global item `ids[i]` (e.g. a box number) owned by this rank;
 /// `nItems` is the number of items over all ranks. The items' values are gathered
 /// and summed in item order on every rank, so the result is bitwise the same for
-/// any number of ranks and any distribution of the items.
+/// any number of ranks and any distribution of the items. Every `values[i]` has
+/// `width` entries; ids lie in [0, nItems) and each item is given by one rank only.
+/// Collective.
 std::vector<Real> orderedSum(const std::vector<int>& ids, const std::vector<std::vector<Real>>& values,
                              int nItems, int width);
 

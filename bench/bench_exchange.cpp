@@ -1,0 +1,86 @@
+// Ghost-exchange benchmarks on one rank: the time of LevelData::exchange for a
+// periodic 3D level (every box has a full ghost shell), and of the Copier build.
+#include <benchmark/benchmark.h>
+
+#include "grid/LevelData.hpp"
+#include "parallel/Mpi.hpp"
+
+using namespace cesf;
+
+namespace {
+
+ProblemDomain<3> periodicCube(int n) {
+  return ProblemDomain<3>(Box<3>(IntVect<3>::zero(), IntVect<3>::uniform(n - 1)), {true, true, true}, {0, 0, 0},
+                          {1.0 / n, 1.0 / n, 1.0 / n});
+}
+
+/// Exchange of all components. Args: cells per side, box size, ghost width, components.
+/// The counter `bytes` is the ghost data written per second (cells x comps x 8 B).
+void BM_Exchange3D(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), box = static_cast<int>(state.range(1));
+  const int g = static_cast<int>(state.range(2)), nc = static_cast<int>(state.range(3));
+  const BoxLayout<3> L(periodicCube(n), box, 1);
+  LevelData<3> ld(L, nc, g, 1.0);
+  ld.exchange();  // builds and caches the plan outside the timed loop
+  std::size_t cells = 0;
+  for (const auto& op : ld.copier().allOps()) cells += static_cast<std::size_t>(op.dstRegion.numPts());
+  for (auto _ : state) {
+    ld.exchange();
+    benchmark::ClobberMemory();
+  }
+  const double bytes = static_cast<double>(cells) * nc * sizeof(Real);
+  state.counters["bytes"] = benchmark::Counter(bytes, benchmark::Counter::kIsIterationInvariantRate,
+                                               benchmark::Counter::kIs1024);
+  state.counters["boxes"] = L.size();
+  state.counters["ops"] = static_cast<double>(ld.copier().allOps().size());
+}
+BENCHMARK(BM_Exchange3D)->Args({128, 32, 4, 5})->Args({64, 32, 4, 5})->Unit(benchmark::kMillisecond);
+
+/// Copier build for a periodic cube of `n`^3 cells in boxes of `box`^3, ghost 4.
+void BM_CopierBuild3D(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), box = static_cast<int>(state.range(1));
+  const BoxLayout<3> L(periodicCube(n), box, 1);
+  for (auto _ : state) {
+    Copier<3> c(L, IntVect<3>::uniform(4), 0);
+    benchmark::DoNotOptimize(c.allOps().data());
+  }
+  state.counters["boxes"] = L.size();
+}
+BENCHMARK(BM_CopierBuild3D)->Args({128, 32})->Args({256, 32})->Args({256, 16})->Unit(benchmark::kMillisecond);
+
+/// For comparison: the plain double loop over (dst, src, image) that the bucketed
+/// Copier build replaces (the same ops, found in O(boxes^2)).
+void BM_CopierBruteForce3D(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), box = static_cast<int>(state.range(1));
+  const BoxLayout<3> L(periodicCube(n), box, 1);
+  const IntVect<3> g = IntVect<3>::uniform(4);
+  const auto shifts = Copier<3>::periodicShifts(L.domain(), g);
+  for (auto _ : state) {
+    std::vector<CopyOp<3>> ops;
+    for (int dst = 0; dst < L.size(); ++dst) {
+      const Box<3> grown = grow(L.box(dst), g);
+      for (int src = 0; src < L.size(); ++src)
+        for (const auto& s : shifts) {
+          if (src == dst && s == IntVect<3>::zero()) continue;
+          const Box<3> r = grown & shift(L.box(src), s);
+          if (!r.empty()) ops.push_back(CopyOp<3>{src, dst, r, s});
+        }
+    }
+    benchmark::DoNotOptimize(ops.data());
+  }
+  state.counters["boxes"] = L.size();
+}
+BENCHMARK(BM_CopierBruteForce3D)->Args({128, 32})->Args({256, 32})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+// The main of the whole cesf_bench binary (other bench/*.cpp files define only
+// benchmarks): the grid code calls MPI even on one rank, so MPI is initialized first.
+int main(int argc, char** argv) {
+  cesf::mpi::Environment env(&argc, &argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
