@@ -1,4 +1,119 @@
 #include "app/Commands.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/Run.hpp"
+#include "core/Error.hpp"
+#include "core/Version.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/Deck.hpp"
+#include "parallel/Mpi.hpp"
+
 namespace cesf::app {
-int main(int, char**) { return 0; }
+
+namespace {
+
+constexpr int kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2;
+
+/// Prints on rank 0 only (every rank computes the same message).
+void rootPrint(std::FILE* f, const std::string& s) {
+  if (mpi::isRoot()) {
+    std::fputs(s.c_str(), f);
+    std::fflush(f);
+  }
+}
+
+std::string defaultOutDir(const std::string& deckPath) {
+  return (std::filesystem::path("out") / std::filesystem::path(deckPath).stem()).string();
+}
+
+int cmdCheck(const std::string& deckPath, const std::vector<std::string>& sets) {
+  const io::Deck deck = io::Deck::fromFile(deckPath, sets);
+  const auto cells = deck.getInts("grid.cells");
+  long long n = 1;
+  for (long c : cells) n *= c;
+  rootPrint(stdout, fmt::format("{}: valid deck (dim {}, {} cells, physics {})\n", deckPath, deck.dim(), n,
+                                deck.getString("run.physics")));
+  return kExitOk;
+}
+
+int cmdRun(const std::string& deckPath, const std::vector<std::string>& sets, std::string outDir, bool quiet) {
+  // Step 1. Validate everything before any work starts.
+  const io::Deck deck = io::Deck::fromFile(deckPath, sets);
+  if (outDir.empty()) outDir = defaultOutDir(deckPath);
+  // Step 2. The run folder gets the deck as resolved (every default filled in).
+  if (mpi::isRoot()) {
+    std::filesystem::create_directories(outDir);
+    io::writeFileAtomic((std::filesystem::path(outDir) / "deck.resolved.toml").string(), deck.resolvedToml());
+  }
+  MPI_Barrier(mpi::comm());
+  RunOptions opts;
+  opts.outDir = outDir;
+  opts.progress = !quiet;
+  opts.echoLog = !quiet;
+  // Step 3. Run; a failed run keeps what it wrote and says why.
+  const RunSummary s = runDeck(deck, opts);
+  rootPrint(stdout, fmt::format("cesf: {} steps to t = {:.6g} in {:.3g} s ({:.3g} cell-updates/s); output in {}\n",
+                                s.steps, s.tFinal, s.wallSeconds, s.cellUpdatesPerSecond(), outDir));
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mpi::Environment env(&argc, &argv);
+  CLI::App cli{"cesf: conservative Eulerian solid-fluid shock physics (Miller & Colella 2002)"};
+  cli.set_version_flag("--version", fmt::format("cesf {} ({})", kVersion, kGitDescribe));
+  cli.require_subcommand(1);
+
+  std::string deckPath, outDir;
+  std::vector<std::string> sets;
+  bool quiet = false;
+
+  CLI::App* run = cli.add_subcommand("run", "Run a deck: writes plotfiles, line-outs, run.log and summary.json");
+  run->add_option("deck", deckPath, "The deck (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--set", sets, "Override a deck key: --set key=value (repeatable), e.g. --set grid.cells=[128,128]");
+  run->add_option("--out", outDir, "Output folder of the run (default: out/<deck name>)");
+  run->add_flag("-q,--quiet", quiet, "No progress bar and no log lines on stdout");
+
+  CLI::App* check = cli.add_subcommand("check", "Validate a deck and exit (status 2 if it is invalid)");
+  check->add_option("deck", deckPath, "The deck (TOML)")->required()->check(CLI::ExistingFile);
+  check->add_option("--set", sets, "Override a deck key: --set key=value (repeatable)");
+
+  CLI::App* ref = cli.add_subcommand("deck-reference", "Print every deck key as Markdown (docs/deck-reference.md)");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with exit code 0; a bad command line is bad input.
+    const int code = cli.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+
+  try {
+    if (*ref) {
+      rootPrint(stdout, io::schemaMarkdown());
+      return kExitOk;
+    }
+    if (*check) return cmdCheck(deckPath, sets);
+    if (*run) return cmdRun(deckPath, sets, outDir, quiet);
+  } catch (const InputError& e) {
+    rootPrint(stderr, fmt::format("cesf: invalid input:\n{}\n", e.what()));
+    return kExitBadInput;
+  } catch (const RunError& e) {
+    std::fprintf(stderr, "cesf: run failed%s: %s\n", mpi::size() > 1 ? fmt::format(" on rank {}", mpi::rank()).c_str() : "",
+                 e.what());
+    return kExitRunFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cesf: internal error: %s\n", e.what());
+    return kExitRunFailed;
+  }
+  return kExitBadInput;
+}
+
 }  // namespace cesf::app

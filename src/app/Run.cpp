@@ -1,0 +1,120 @@
+#include "app/Run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "app/RunSetup.hpp"
+#include "core/Error.hpp"
+#include "parallel/Mpi.hpp"
+
+namespace cesf::app {
+
+double ConservedTotal::drift() const {
+  const double scale = std::max(std::abs(initial), 1e-300);
+  return (final - initial) / scale;
+}
+
+namespace {
+std::string jsonString(const std::string& s) {
+  std::string r = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') r += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      r += fmt::format("\\u{:04x}", static_cast<int>(c));
+      continue;
+    }
+    r += c;
+  }
+  return r + "\"";
+}
+std::string jsonNumber(double x) { return std::isfinite(x) ? fmt::format("{:.17g}", x) : "null"; }
+}  // namespace
+
+std::string RunSummary::json() const {
+  std::string s = "{\n";
+  s += fmt::format("  \"status\": {},\n", jsonString(status));
+  s += fmt::format("  \"dim\": {},\n  \"ranks\": {},\n  \"cells\": {},\n", dim, ranks, cells);
+  s += fmt::format("  \"steps\": {},\n  \"t_final\": {},\n", steps, jsonNumber(tFinal));
+  s += fmt::format("  \"wall_seconds\": {},\n", jsonNumber(wallSeconds));
+  s += fmt::format("  \"cell_updates\": {},\n", jsonNumber(cellUpdates));
+  s += fmt::format("  \"cell_updates_per_second\": {},\n", jsonNumber(cellUpdatesPerSecond()));
+  s += "  \"conservation\": {";
+  for (std::size_t i = 0; i < totals.size(); ++i) {
+    s += fmt::format("{}\n    {}: {{\"initial\": {}, \"final\": {}, \"relative_drift\": {}}}", i ? "," : "",
+                     jsonString(totals[i].name), jsonNumber(totals[i].initial), jsonNumber(totals[i].final),
+                     jsonNumber(totals[i].drift()));
+  }
+  s += totals.empty() ? "},\n" : "\n  },\n";
+  s += "  \"files\": [";
+  for (std::size_t i = 0; i < files.size(); ++i) s += (i ? ", " : "") + jsonString(files[i]);
+  s += "]\n}\n";
+  return s;
+}
+
+advection::VelocitySpec velocitySpec(const io::Deck& deck) {
+  advection::VelocitySpec v;
+  auto vec3 = [&](const std::string& key, std::array<Real, 3>& out) {
+    if (!deck.has(key) && key.find("center") == std::string::npos) return;
+    const auto x = deck.getReals(key);
+    for (std::size_t d = 0; d < 3 && d < x.size(); ++d) out[d] = x[d];
+  };
+  v.kind = deck.getString("advection.velocity.kind");
+  if (v.kind == "uniform") vec3("advection.velocity.value", v.value);
+  if (v.kind == "rotation") {
+    vec3("advection.velocity.center", v.center);
+    vec3("advection.velocity.omega", v.omega);
+  }
+  if (v.kind == "analytic") {
+    v.name = deck.getString("advection.velocity.name");
+    v.period = deck.getReal("advection.velocity.period");
+  }
+  return v;
+}
+
+advection::AdvectionOptions advectionOptions(const io::Deck& deck) {
+  advection::AdvectionOptions o;
+  o.scheme = advection::parseScheme(deck.getString("advection.scheme"));
+  o.limiter = advection::parseLimiter(deck.getString("advection.limiter"));
+  return o;
+}
+
+OutputSchedule::OutputSchedule(const io::Deck& deck, const std::string& dir) : dir_(dir) {
+  prefix_ = deck.getString("output.prefix");
+  interval_ = deck.getInt("output.plot_interval");
+  plotDt_ = deck.getReal("output.plot_dt");
+  nextPlot_ = plotDt_;
+  hasLine_ = deck.has("output.lineout_start") && deck.has("output.lineout_end");
+  if (hasLine_) {
+    const auto a = deck.getReals("output.lineout_start"), b = deck.getReals("output.lineout_end");
+    for (std::size_t d = 0; d < 3 && d < a.size(); ++d) start_[d] = a[d];
+    for (std::size_t d = 0; d < 3 && d < b.size(); ++d) end_[d] = b[d];
+    npts_ = static_cast<int>(deck.getInt("output.lineout_points"));
+  }
+  if (mpi::isRoot()) std::filesystem::create_directories(dir_);
+  MPI_Barrier(mpi::comm());
+}
+
+bool OutputSchedule::plotDue(long step, double t) {
+  if (interval_ > 0 && step % interval_ == 0) return true;
+  if (plotDt_ > 0 && t >= nextPlot_ * (1 - 1e-12)) {
+    while (nextPlot_ <= t * (1 + 1e-12)) nextPlot_ += plotDt_;
+    return true;
+  }
+  return false;
+}
+
+RunSummary runDeck(const io::Deck& deck, const RunOptions& opts) {
+  const std::string physics = deck.getString("run.physics");
+  if (physics != "advection") throw InputError("run.physics = \"" + physics + "\" is not available in this build");
+  switch (deck.dim()) {
+    case 1: return runAdvection<1>(deck, opts);
+    case 2: return runAdvection<2>(deck, opts);
+    case 3: return runAdvection<3>(deck, opts);
+  }
+  throw LogicError("run.dim outside 1..3 passed validation");
+}
+
+}  // namespace cesf::app

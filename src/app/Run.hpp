@@ -1,0 +1,50 @@
+#pragma once
+/// \file Run.hpp
+/// \brief Running a validated deck: the output folder, the time loop, logs and summary.
+
+#include <string>
+#include <vector>
+
+#include "io/Deck.hpp"
+
+namespace cesf::app {
+
+/// How a run is carried out (from the command line, not the deck).
+struct RunOptions {
+  std::string outDir;     ///< the run's own output folder (created; existing files are replaced)
+  bool progress = true;   ///< draw a progress bar when stdout is a terminal
+  bool echoLog = true;    ///< also print the per-step log lines on stdout when it is not a terminal
+};
+
+/// Totals of one conserved quantity at the start and the end of a run.
+struct ConservedTotal {
+  std::string name;
+  double initial = 0, final = 0;
+  /// (final − initial) / max(|initial|, tiny): the relative drift.
+  double drift() const;
+};
+
+/// What a run reports at its end (also written as summary.json).
+struct RunSummary {
+  std::string status = "ok";
+  long steps = 0;
+  double tFinal = 0, wallSeconds = 0;
+  long long cells = 0;
+  double cellUpdates = 0;
+  int ranks = 1, dim = 0;
+  std::vector<ConservedTotal> totals;
+  std::vector<std::string> files;  ///< outputs written, relative to the run folder
+  double cellUpdatesPerSecond() const { return wallSeconds > 0 ? cellUpdates / wallSeconds : 0; }
+  /// As JSON text.
+  std::string json() const;
+};
+
+/// Runs the deck: dispatches on run.dim and run.physics. Collective over all ranks.
+/// Throws cesf::RunError when the computation goes wrong (the last good outputs stay).
+RunSummary runDeck(const io::Deck& deck, const RunOptions& opts);
+
+/// The scalar-advection run for dimension D (explicitly instantiated for 1, 2, 3).
+template <int D>
+RunSummary runAdvection(const io::Deck& deck, const RunOptions& opts);
+
+}  // namespace cesf::app

@@ -1,0 +1,119 @@
+#pragma once
+/// \file RunSetup.hpp
+/// \brief From a validated deck to the objects of a run: domain, boundary
+/// conditions, scheme options, output schedule; and the run-time checks.
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "advection/ScalarAdvection.hpp"
+#include "core/Error.hpp"
+#include "grid/PhysBC.hpp"
+#include "io/Deck.hpp"
+#include "parallel/Mpi.hpp"
+
+namespace cesf::app {
+
+/// The deck's `boundary.<x|y|z>_<lo|hi>` kinds.
+template <int D>
+PhysBC<D> makePhysBC(const io::Deck& deck, std::vector<Parity> parity) {
+  static const char* axis[3] = {"x", "y", "z"};
+  std::array<std::array<BCKind, 2>, D> kinds{};
+  for (int d = 0; d < D; ++d) {
+    kinds[d][0] = parseBCKind(deck.getString(fmt::format("boundary.{}_lo", axis[d])));
+    kinds[d][1] = parseBCKind(deck.getString(fmt::format("boundary.{}_hi", axis[d])));
+  }
+  return PhysBC<D>(kinds, std::move(parity));
+}
+
+/// The level-0 domain: `grid.cells` cells on [grid.lo, grid.hi], periodic where the
+/// boundary conditions say.
+template <int D>
+ProblemDomain<D> makeDomain(const io::Deck& deck, const PhysBC<D>& bc) {
+  const auto cells = deck.getInts("grid.cells");
+  const auto lo = deck.getReals("grid.lo"), hi = deck.getReals("grid.hi");
+  IntVect<D> n;
+  std::array<Real, D> xlo{}, dx{};
+  for (int d = 0; d < D; ++d) {
+    n[d] = static_cast<int>(cells[d]);
+    xlo[d] = lo[d];
+    dx[d] = (hi[d] - lo[d]) / cells[d];
+  }
+  return ProblemDomain<D>(Box<D>(IntVect<D>::zero(), n - IntVect<D>::unit()), bc.periodicity(), xlo, dx);
+}
+
+/// The deck's `[advection.velocity]` as a plain spec.
+advection::VelocitySpec velocitySpec(const io::Deck& deck);
+/// The deck's `advection.scheme` and `advection.limiter`.
+advection::AdvectionOptions advectionOptions(const io::Deck& deck);
+
+/// When to write plotfiles and line-outs, and what their files are called.
+class OutputSchedule {
+ public:
+  OutputSchedule(const io::Deck& deck, const std::string& dir);
+  std::string path(const std::string& name) const { return (std::filesystem::path(dir_) / name).string(); }
+  std::string plotName(long step) const { return fmt::format("{}{:06d}.h5", prefix_, step); }
+  std::string lineOutName(long step) const { return fmt::format("lineout{:06d}.csv", step); }
+  /// True after a step that ends a plot interval or crosses a multiple of plot_dt.
+  bool plotDue(long step, double t);
+  bool hasLineOut() const { return hasLine_; }
+  const std::array<Real, 3>& lineStart() const { return start_; }
+  const std::array<Real, 3>& lineEnd() const { return end_; }
+  int linePoints() const { return npts_; }
+
+ private:
+  std::string dir_, prefix_;
+  long interval_ = 0;
+  double plotDt_ = 0, nextPlot_ = 0;
+  bool hasLine_ = false;
+  std::array<Real, 3> start_{}, end_{};
+  int npts_ = 0;
+};
+
+/// Totals Σ φ V of every component over the valid cells, summed in box order
+/// (bitwise the same on any number of ranks for the same layout).
+template <int D>
+std::vector<Real> conservedTotals(const LevelData<D>& ld) {
+  const int nc = ld.nComp();
+  const Real vol = ld.domain().cellVolume();
+  std::vector<int> ids;
+  std::vector<std::vector<Real>> vals;
+  for (int l = 0; l < ld.numLocal(); ++l) {
+    std::vector<Real> s(nc, 0.0);
+    ConstView v = ld[l].view();
+    for (int n = 0; n < nc; ++n) forEachCell(ld.validBox(l), [&](int i, int j, int k) { s[n] += v(i, j, k, n); });
+    for (auto& x : s) x *= vol;
+    ids.push_back(ld.globalIndex(l));
+    vals.push_back(std::move(s));
+  }
+  return mpi::orderedSum(ids, vals, ld.layout().size(), nc);
+}
+
+/// Stops the run with a diagnosis if any valid value is not finite.
+template <int D>
+void checkFinite(const LevelData<D>& ld, const std::vector<std::string>& names, long step, double t) {
+  long bad = 0;
+  std::string where;
+  for (int l = 0; l < ld.numLocal() && !bad; ++l) {
+    ConstView v = ld[l].view();
+    for (int n = 0; n < ld.nComp() && !bad; ++n)
+      forEachCell(ld.validBox(l), [&](int i, int j, int k) {
+        if (!bad && !std::isfinite(v(i, j, k, n))) {
+          bad = 1;
+          where = fmt::format("{} = {} in cell ({}, {}, {}) of box {}", names[n], v(i, j, k, n), i, j, k,
+                              ld.globalIndex(l));
+        }
+      });
+  }
+  if (mpi::allSumInt(bad) > 0)
+    throw RunError(fmt::format("non-finite value after step {} (t = {:.6g}){}{}; the outputs written before this "
+                               "step are intact",
+                               step, t, where.empty() ? "" : ": ", where));
+}
+
+}  // namespace cesf::app

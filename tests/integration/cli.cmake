@@ -1,0 +1,38 @@
+# Whole-program tests of the cesf command line.
+
+# Every bad deck must fail `cesf check` with exit status 2 and name its key and line.
+file(GLOB CESF_BAD_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/decks/bad/*.toml)
+foreach(deck ${CESF_BAD_DECKS})
+  get_filename_component(name ${deck} NAME_WE)
+  add_test(NAME cli_bad_deck_${name}
+    COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DDECK=${deck}
+            -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_bad_deck.cmake)
+endforeach()
+
+# The good decks pass `cesf check`.
+file(GLOB CESF_GOOD_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/decks/good/*.toml ${CMAKE_SOURCE_DIR}/examples/*.toml)
+foreach(deck ${CESF_GOOD_DECKS})
+  get_filename_component(name ${deck} NAME_WE)
+  add_test(NAME cli_check_${name} COMMAND cesf check ${deck})
+endforeach()
+
+add_test(NAME cli_version COMMAND cesf --version)
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "cesf [0-9]+\\.[0-9]+")
+add_test(NAME cli_help_run COMMAND cesf run --help)
+set_tests_properties(cli_help_run PROPERTIES PASS_REGULAR_EXPRESSION "--set")
+add_test(NAME cli_unknown_option COMMAND cesf run --no-such-flag x.toml)
+set_tests_properties(cli_unknown_option PROPERTIES WILL_FAIL TRUE)
+
+# docs/deck-reference.md is what `cesf deck-reference` prints today.
+add_test(NAME docs_deck_reference_current
+  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DDOC=${CMAKE_SOURCE_DIR}/docs/deck-reference.md
+          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_deck_reference.cmake)
+
+# A whole run, serial and on two ranks: the outputs exist, the summary is complete,
+# and the two runs' final plotfiles hold the same values bit for bit.
+add_test(NAME cli_run_outputs
+  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DPYTHON=/usr/bin/python3 -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/test-runs
+          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
+set_tests_properties(cli_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
+  ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -1,0 +1,19 @@
+# A small 2D run of the default scene, on one rank with 32-cell boxes, on one rank
+# with 8-cell boxes, and on two ranks; then compare_runs.py checks the outputs and
+# that the final values agree bit for bit across box sizes and rank counts.
+set(deck ${SRC}/examples/advection-2d.toml)
+set(common --set grid.cells=[48,48] --set run.t_end=0.25 --set output.plot_interval=0 -q)
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND ${CESF} run ${deck} ${common} --out ${WORK}/serial RESULT_VARIABLE rc1)
+execute_process(COMMAND ${CESF} run ${deck} ${common} --set grid.max_box_size=8 --out ${WORK}/boxes8 RESULT_VARIABLE rc2)
+execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe --allow-run-as-root ${CESF} run ${deck} ${common}
+                        --set grid.max_box_size=16 --out ${WORK}/np2 RESULT_VARIABLE rc3)
+if(NOT (rc1 EQUAL 0 AND rc2 EQUAL 0 AND rc3 EQUAL 0))
+  message(FATAL_ERROR "runs failed: ${rc1} ${rc2} ${rc3}")
+endif()
+execute_process(COMMAND ${PYTHON} ${SRC}/tests/scripts/compare_runs.py ${WORK}/serial ${WORK}/boxes8 ${WORK}/np2
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "compare_runs.py failed")
+endif()
