@@ -34,6 +34,13 @@ struct IntVect {
     r.v[dir] = s;
     return r;
   }
+  /// The first D of the three indices (i, j, k) that `forEachCell` passes.
+  static constexpr IntVect fromIJK(int i, int j, int k) {
+    const int idx[3] = {i, j, k};
+    IntVect r;
+    for (int d = 0; d < D; ++d) r.v[d] = idx[d];
+    return r;
+  }
   /// From an initializer (extra components are ignored, missing ones are 0).
   constexpr IntVect(std::initializer_list<int> l) {
     int d = 0;

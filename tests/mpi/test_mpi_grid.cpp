@@ -3,6 +3,8 @@
 // and the reductions are deterministic.
 #include <catch2/catch.hpp>
 
+#include "../unit/grid_test_helpers.hpp"
+
 #include <cstring>
 #include <functional>
 #include <vector>
@@ -11,23 +13,10 @@
 #include "parallel/Mpi.hpp"
 
 using namespace cesf;
+using cesf::testing::iv;
+using cesf::testing::makeDomain;
 
 namespace {
-
-template <int D>
-IntVect<D> iv(int i, int j, int k) {
-  const int idx[3] = {i, j, k};
-  IntVect<D> p;
-  for (int d = 0; d < D; ++d) p[d] = idx[d];
-  return p;
-}
-
-template <int D>
-ProblemDomain<D> makeDomain(const IntVect<D>& n, const std::array<bool, D>& per) {
-  std::array<Real, D> xlo{}, dx{};
-  for (int d = 0; d < D; ++d) dx[d] = 1.0 / n[d];
-  return ProblemDomain<D>(Box<D>(IntVect<D>::zero(), n - IntVect<D>::unit()), per, xlo, dx);
-}
 
 /// A non-trivial, exactly reproducible field of the global index (the same bits on
 /// every rank: only +, * and a division by a constant, evaluated identically).

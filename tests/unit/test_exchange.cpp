@@ -2,6 +2,8 @@
 // plan (against the brute-force double loop on random layouts).
 #include <catch2/catch.hpp>
 
+#include "grid_test_helpers.hpp"
+
 #include <algorithm>
 #include <random>
 #include <tuple>
@@ -11,23 +13,10 @@
 #include "grid/LevelData.hpp"
 
 using namespace cesf;
+using cesf::testing::iv;
+using cesf::testing::makeDomain;
 
 namespace {
-
-template <int D>
-IntVect<D> iv(int i, int j, int k) {
-  const int idx[3] = {i, j, k};
-  IntVect<D> p;
-  for (int d = 0; d < D; ++d) p[d] = idx[d];
-  return p;
-}
-
-template <int D>
-ProblemDomain<D> makeDomain(const IntVect<D>& n, const std::array<bool, D>& per) {
-  std::array<Real, D> xlo{}, dx{};
-  for (int d = 0; d < D; ++d) dx[d] = 1.0 / n[d];
-  return ProblemDomain<D>(Box<D>(IntVect<D>::zero(), n - IntVect<D>::unit()), per, xlo, dx);
-}
 
 /// The test field: distinct for every (cell, component), exactly representable.
 template <int D>

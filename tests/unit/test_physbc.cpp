@@ -3,22 +3,17 @@
 // 1D/2D/3D, with edges and corners between walls and between a wall and a periodic face.
 #include <catch2/catch.hpp>
 
+#include "grid_test_helpers.hpp"
+
 #include <vector>
 
 #include "core/Error.hpp"
 #include "grid/PhysBC.hpp"
 
 using namespace cesf;
+using cesf::testing::iv;
 
 namespace {
-
-template <int D>
-IntVect<D> iv(int i, int j, int k) {
-  const int idx[3] = {i, j, k};
-  IntVect<D> p;
-  for (int d = 0; d < D; ++d) p[d] = idx[d];
-  return p;
-}
 
 /// What a test component is, described independently of `Parity`.
 struct Comp {
