@@ -1,0 +1,123 @@
+/// \file AcousticTensor.cpp
+/// \brief Acoustic tensor (eq. 135) by complex-step differentiation of the closed-form
+/// stress, its eigen-decomposition (eq. 139), and the bulk modulus (eqs. 155–156).
+
+#include "materials/AcousticTensor.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <complex>
+
+#include "materials/ElasticSolid.hpp"
+#include "materials/SolidKernels.hpp"
+#include "materials/StateCheck.hpp"
+
+namespace cesf::materials {
+
+namespace {
+
+using Cplx = std::complex<double>;
+using CMat3 = Eigen::Matrix<Cplx, 3, 3>;
+
+/// Complex step. Any h ≪ 1 works (no cancellation); the truncation error is
+/// O(h² |σ'''|/6) relative to σ', i.e. ≈ 1e-60 here, far below round-off.
+constexpr double kComplexStep = 1e-30;
+
+/// Dσ[dFe] = d/dε σ(Fᵉ + ε dFe) at fixed entropy amplitude A, to round-off.
+Mat3 stressDerivative(const SolidParams& p, const Mat3& Fe, const Mat3& dFe, double A) {
+  const CMat3 Fc = Fe.cast<Cplx>() + Cplx(0.0, kComplexStep) * dFe.cast<Cplx>();
+  const CMat3 sc = kernels::stressAtEntropy(p, Fc, A);
+  return sc.imag() / kComplexStep;
+}
+
+Vec3 unitDirection(const Vec3& n) {
+  const Real len = n.norm();
+  if (!(std::isfinite(len) && len > 0.0))
+    throw RunError(fmt::format("acoustic tensor: direction n = {} must be a finite non-zero vector", formatVec3(n)));
+  return n / len;
+}
+
+/// Voigt pairs (a, μ) of eq. (156): xx, yy, zz, yz ↔ (z, y), xz ↔ (z, x), xy ↔ (y, x).
+constexpr int kVoigtA[6] = {0, 1, 2, 2, 2, 1};
+constexpr int kVoigtMu[6] = {0, 1, 2, 1, 0, 0};
+
+}  // namespace
+
+AcousticModes acousticModesFromTensor(const Mat3& Ann, Real rho) {
+  AcousticModes m;
+  m.A = 0.5 * (Ann + Ann.transpose());
+  Eigen::SelfAdjointEigenSolver<Mat3> es(m.A);
+  const Vec3 lam = es.eigenvalues();  // ascending: ρλ² (eq. 139)
+  for (int k = 0; k < 3; ++k) {
+    const Real l = lam(2 - k);
+    if (!(l >= 0.0) || !std::isfinite(l))
+      throw RunError(fmt::format("acoustic tensor has eigenvalue {:.17g} < 0 (no real wave speed): A = {}", l,
+                                 formatMat3(m.A)));
+    m.speeds(k) = std::sqrt(l / rho);
+    m.vectors.col(k) = es.eigenvectors().col(2 - k);
+  }
+  return m;
+}
+
+Mat6 elasticConstants(const AcousticTensorField& A) {
+  Mat6 c;
+  for (int I = 0; I < 6; ++I)
+    for (int J = 0; J < 6; ++J) c(I, J) = A.A[kVoigtMu[I]][kVoigtMu[J]](kVoigtA[I], kVoigtA[J]);  // eq. (156)
+  return c;
+}
+
+// eq. (155), read as the reciprocal of the volumetric compliance.
+Real bulkModulusFromElasticConstants(const Mat6& ce) {
+  const Mat6 s = ce.partialPivLu().inverse();
+  const Real compliance = s(0, 0) + s(1, 1) + s(2, 2) + 2.0 * (s(0, 1) + s(1, 2) + s(2, 0));
+  return 1.0 / compliance;
+}
+
+// eq. (135): 𝒜_nn w = Dσ[w nᵀ Fᵉ] n, the derivative at fixed entropy, Fᵖ and κ.
+Mat3 ElasticPlasticSolid::acousticTensor(const SolidState& s, const Vec3& nIn) const {
+  const Vec3 n = unitDirection(nIn);
+  Mat3 Fe;
+  const Real A = entropyAmplitude(s, Fe);
+  const Eigen::Matrix<Real, 1, 3> nT = n.transpose() * Fe;  // nᵀ Fᵉ
+  Mat3 Ann;
+  for (int k = 0; k < 3; ++k) {
+    const Mat3 dFe = Vec3::Unit(k) * nT;  // w nᵀ Fᵉ with w = e_k
+    Ann.col(k) = stressDerivative(p_, Fe, dFe, A) * n;
+  }
+  return Ann;
+}
+
+// eq. (139)
+AcousticModes ElasticPlasticSolid::acousticModes(const SolidState& s, const Vec3& n) const {
+  const Mat3 Ann = acousticTensor(s, n);
+  const Real rho = p_.rho0 * s.g.determinant() * s.Fp.determinant();  // ρ̃ = ρ₀ det(Fᵖ g) (eq. 96a)
+  return acousticModesFromTensor(Ann, rho);
+}
+
+// eq. (135) for every pair (μ, β): (𝒜_μβ)_ak = Dσ[e_k e_βᵀ Fᵉ]_aμ.
+AcousticTensorField ElasticPlasticSolid::acousticTensorField(const SolidState& s) const {
+  Mat3 Fe;
+  const Real A = entropyAmplitude(s, Fe);
+  AcousticTensorField out;
+  for (int beta = 0; beta < 3; ++beta)
+    for (int k = 0; k < 3; ++k) {
+      const Mat3 dFe = Vec3::Unit(k) * Fe.row(beta);
+      const Mat3 D = stressDerivative(p_, Fe, dFe, A);
+      for (int mu = 0; mu < 3; ++mu)
+        for (int a = 0; a < 3; ++a) out.A[mu][beta](a, k) = D(a, mu);
+    }
+  return out;
+}
+
+// eq. (156)
+Mat6 ElasticPlasticSolid::elasticConstants(const SolidState& s) const {
+  return materials::elasticConstants(acousticTensorField(s));
+}
+
+// eqs. (155)–(156)
+Real ElasticPlasticSolid::bulkModulus(const SolidState& s) const {
+  return bulkModulusFromElasticConstants(elasticConstants(s));
+}
+
+}  // namespace cesf::materials

@@ -1,0 +1,146 @@
+#pragma once
+/// \file SolidKernels.hpp
+/// \brief The energy terms and the closed-form stress of the isotropic solid as
+/// templates on the scalar type, so that the same code runs in double precision and
+/// with complex numbers (complex-step derivatives for the acoustic tensor, eq. 135).
+/// Internal to src/materials: other modules call ElasticPlasticSolid.
+///
+/// Notation: Fᵉ = (Fᵖ g)⁻¹ (eqs. 98, 100), J = det Fᵉ = ρ₀/ρ̃, x = J^(1/3) = (ρ₀/ρ)^(1/3),
+/// b = Fᵉ Fᵉᵀ (same invariants as Cᵉ = Fᵉᵀ Fᵉ, eq. 108), b̄ = b/x², Ī₁ = tr b̄ = I₁ I₃^(−1/3),
+/// Ī₂ = ½(Ī₁² − tr b̄²) = I₂ I₃^(−2/3).
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <complex>
+
+#include "materials/SolidParams.hpp"
+
+namespace cesf::materials::kernels {
+
+/// Real cube root.
+inline double cbrtT(double x) { return std::cbrt(x); }
+/// Complex cube root (principal branch; the argument is near the positive real axis).
+inline std::complex<double> cbrtT(const std::complex<double>& z) { return std::pow(z, 1.0 / 3.0); }
+
+/// r_K of eq. (110) at x = (ρ₀/ρ)^(1/3).
+template <class T>
+T rK(const SolidParams& p, const T& x) {
+  return 1.5 * (p.K0Sprime - 1.0) * (x - 1.0);  // eq. (110)
+}
+
+/// 𝓔_h (eq. 109), shifted by +4K₀S/(ρ₀(K'₀S−1)²) so that 𝓔_h(ρ₀) = 0 (docs/materials.md).
+template <class T>
+T hydroEnergy(const SolidParams& p, const T& x, const T& expMinusR) {
+  const T r = rK(p, x);
+  const double k = p.K0Sprime - 1.0;
+  return (4.0 * p.K0S / (p.rho0 * k * k)) * (1.0 - (1.0 + r) * expMinusR);  // eq. (109) + offset
+}
+
+/// P_h = ρ² d𝓔_h/dρ = 3 K₀S (1 − x)/x² exp(−r_K) (derivative of eq. 109 with eq. 110).
+template <class T>
+T hydroPressure(const SolidParams& p, const T& x, const T& expMinusR) {
+  return 3.0 * p.K0S * (1.0 - x) / (x * x) * expMinusR;
+}
+
+/// G(ρ) of eqs. (114)–(115) at x = (ρ₀/ρ)^(1/3), and dG/dx. Uses the identity
+/// (4/3) r_G (K₀S G'₀/G₀ − 1)⁻¹ = 2(x − 1), which also removes the apparent
+/// singularity of eq. (114) at K₀S G'₀ = G₀.
+template <class T>
+void shearModulus(const SolidParams& p, const T& x, T& G, T& dGdx) {
+  const double m = p.K0S * p.G0prime / p.G0 - 1.0;
+  const double rp = 1.5 * m;         // dr_G/dx
+  const T r = rp * (x - 1.0);        // eq. (115)
+  const T ex = std::exp(-r);
+  const T ix = 1.0 / x;
+  const T h = (1.0 - r) * ix - 2.0 * (x - 1.0) * ix * ix;  // eq. (114) bracket, with ρ/ρ₀ = x⁻³
+  const T hp = -rp * ix - (1.0 - r) * ix * ix - 2.0 * ix * ix + 4.0 * (x - 1.0) * ix * ix * ix;
+  G = p.G0 * h * ex;                 // eq. (114)
+  dGdx = p.G0 * (hp - rp * h) * ex;
+}
+
+/// γ(ρ) = γ₀ (ρ₀/ρ)^q = γ₀ x^(3q) (eq. 112).
+template <class T>
+T gruneisen(const SolidParams& p, const T& x) {
+  return p.gamma0 * std::pow(x, 3.0 * p.q);  // eq. (112)
+}
+
+/// The volume factor of eq. (111): exp[(γ₀ − γ)/q].
+template <class T>
+T thermalFactor(const SolidParams& p, const T& gamma) {
+  return std::exp((p.gamma0 - gamma) / p.q);
+}
+
+/// Everything the stress needs, computed once from Fᵉ.
+template <class T>
+struct ElasticEval {
+  using M3 = Eigen::Matrix<T, 3, 3>;
+  T J;          ///< det Fᵉ = ρ₀/ρ̃
+  T rho;        ///< ρ̃ = ρ₀/J (eq. 96a)
+  T x;          ///< J^(1/3)
+  T Eh;         ///< 𝓔_h (eq. 109, offset convention)
+  T Ph;         ///< hydrostatic pressure
+  T gamma;      ///< γ (eq. 112)
+  T phi;        ///< exp[(γ₀ − γ)/q] (eq. 111)
+  T G;          ///< G (eq. 114)
+  T W;          ///< β Ī₁ + (1−β) Ī₂ − 3 (eq. 113 bracket)
+  T Es;         ///< 𝓔_s (eq. 113)
+  M3 sigmaS;    ///< shear stress part (deviatoric part plus the isotropic ½(G − ρG_ρ)W)
+};
+
+/// Evaluates the elastic (hydrostatic + shear) response at Fᵉ.
+template <class T>
+ElasticEval<T> evaluateElastic(const SolidParams& p, const Eigen::Matrix<T, 3, 3>& Fe) {
+  using M3 = Eigen::Matrix<T, 3, 3>;
+  ElasticEval<T> ev;
+  ev.J = Fe.determinant();
+  ev.rho = p.rho0 / ev.J;                         // eq. (96a), (108c)
+  ev.x = cbrtT(ev.J);
+  const T expMinusR = std::exp(-rK(p, ev.x));
+  ev.Eh = hydroEnergy(p, ev.x, expMinusR);
+  ev.Ph = hydroPressure(p, ev.x, expMinusR);
+  ev.gamma = gruneisen(p, ev.x);
+  ev.phi = thermalFactor(p, ev.gamma);
+  T dGdx;
+  shearModulus(p, ev.x, ev.G, dGdx);
+  const T rhoGrho = -(ev.x / 3.0) * dGdx;         // ρ dG/dρ, since dx/dρ = −x/(3ρ)
+  // B = b̄ − I is small near the hydrostat; writing the shear terms in B avoids the
+  // cancellation of O(G) terms in the deviator (relative accuracy ~1e-14 instead of ~1e-12).
+  M3 B = (Fe * Fe.transpose()) / (ev.x * ev.x);
+  B.diagonal().array() -= 1.0;
+  const M3 B2 = B * B;
+  const T trB = B.trace();
+  const T trB2 = B2.trace();
+  const double beta = p.beta;
+  // Ī₁ = 3 + tr B (eq. 108a · I₃^(−1/3)); Ī₂ = 3 + 2 tr B + ½((tr B)² − tr B²) (eq. 108b · I₃^(−2/3)).
+  ev.W = beta * trB + (1.0 - beta) * (2.0 * trB + 0.5 * (trB * trB - trB2));  // βĪ₁ + (1−β)Ī₂ − 3
+  ev.Es = ev.G / (2.0 * ev.rho) * ev.W;                                       // eq. (113)
+  // σ_s = 2ρ Fᵉ ∂𝓔_s/∂Cᵉ Fᵉᵀ (eq. 101 for an isotropic 𝓔(I₁, I₂, I₃)):
+  //     = G dev[β b̄ + (1−β)(Ī₁ b̄ − b̄²)] + ½(G − ρ dG/dρ) W I,
+  // and β b̄ + (1−β)(Ī₁ b̄ − b̄²) = M + (isotropic), M = β B + (1−β)((1 + tr B) B − B²).
+  M3 M = beta * B + (1.0 - beta) * ((1.0 + trB) * B - B2);
+  const T trM = M.trace();
+  M.diagonal().array() -= trM / 3.0;
+  ev.sigmaS = ev.G * M;
+  ev.sigmaS.diagonal().array() += 0.5 * (ev.G - rhoGrho) * ev.W;
+  return ev;
+}
+
+/// 𝓔_w (eq. 116).
+inline double workHardeningEnergy(const SolidParams& p, double kappa) {
+  return p.theta0 / p.rho0 * (kappa + (std::exp(-p.theta1 * kappa) - 1.0) / p.theta1);  // eq. (116)
+}
+
+/// Cauchy stress at fixed entropy: the thermal energy is 𝓔_t = A · exp[(γ₀ − γ)/q] with
+/// the entropy amplitude A = C_V T₀ (exp[(S − S₀)/C_V] − 1) held fixed (eq. 111), so the
+/// thermal pressure is ρ γ 𝓔_t (Mie–Grüneisen).
+template <class T>
+Eigen::Matrix<T, 3, 3> stressAtEntropy(const SolidParams& p, const Eigen::Matrix<T, 3, 3>& Fe, double A) {
+  const ElasticEval<T> ev = evaluateElastic(p, Fe);
+  const T Pt = ev.rho * ev.gamma * (A * ev.phi);  // −2ρ I₃ ∂𝓔_t/∂I₃ = ρ γ 𝓔_t (eqs. 111, 112)
+  Eigen::Matrix<T, 3, 3> s = ev.sigmaS;
+  s.diagonal().array() -= ev.Ph + Pt;
+  return s;
+}
+
+}  // namespace cesf::materials::kernels
