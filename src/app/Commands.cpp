@@ -7,18 +7,20 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app/ExitStatus.hpp"
+#include "app/ModuleSchemas.hpp"
 #include "app/Run.hpp"
 #include "core/Error.hpp"
 #include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Deck.hpp"
+#include "materials/MaterialsSchema.hpp"
 #include "parallel/Mpi.hpp"
 
 namespace cesf::app {
 
 namespace {
 
-constexpr int kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2;
 
 /// Prints on rank 0 only (every rank computes the same message).
 void rootPrint(std::FILE* f, const std::string& s) {
@@ -34,17 +36,20 @@ std::string defaultOutDir(const std::string& deckPath) {
 
 int cmdCheck(const std::string& deckPath, const std::vector<std::string>& sets) {
   const io::Deck deck = io::Deck::fromFile(deckPath, sets);
+  // The models validate their own parameters too (e.g. q != 0), before any work starts.
+  const auto materials = materials::buildMaterials(deck.resolved());
   const auto cells = deck.getInts("grid.cells");
   long long n = 1;
   for (long c : cells) n *= c;
-  rootPrint(stdout, fmt::format("{}: valid deck (dim {}, {} cells, physics {})\n", deckPath, deck.dim(), n,
-                                deck.getString("run.physics")));
+  rootPrint(stdout, fmt::format("{}: valid deck (dim {}, {} cells, physics {}, {} materials)\n", deckPath,
+                                deck.dim(), n, deck.getString("run.physics"), materials.size()));
   return kExitOk;
 }
 
 int cmdRun(const std::string& deckPath, const std::vector<std::string>& sets, std::string outDir, bool quiet) {
   // Step 1. Validate everything before any work starts.
   const io::Deck deck = io::Deck::fromFile(deckPath, sets);
+  (void)materials::buildMaterials(deck.resolved());
   if (outDir.empty()) outDir = defaultOutDir(deckPath);
   // Step 2. The run folder gets the deck as resolved (every default filled in).
   if (mpi::isRoot()) {
@@ -67,6 +72,7 @@ int cmdRun(const std::string& deckPath, const std::vector<std::string>& sets, st
 
 int main(int argc, char** argv) {
   mpi::Environment env(&argc, &argv);
+  registerModuleSchemas();
   CLI::App cli{"cesf: conservative Eulerian solid-fluid shock physics (Miller & Colella 2002)"};
   cli.set_version_flag("--version", fmt::format("cesf {} ({})", kVersion, kGitDescribe));
   cli.require_subcommand(1);
@@ -95,25 +101,14 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
 
-  try {
+  return guardedMain("cesf", [&] {
     if (*ref) {
       rootPrint(stdout, io::schemaMarkdown());
       return kExitOk;
     }
     if (*check) return cmdCheck(deckPath, sets);
-    if (*run) return cmdRun(deckPath, sets, outDir, quiet);
-  } catch (const InputError& e) {
-    rootPrint(stderr, fmt::format("cesf: invalid input:\n{}\n", e.what()));
-    return kExitBadInput;
-  } catch (const RunError& e) {
-    std::fprintf(stderr, "cesf: run failed%s: %s\n", mpi::size() > 1 ? fmt::format(" on rank {}", mpi::rank()).c_str() : "",
-                 e.what());
-    return kExitRunFailed;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cesf: internal error: %s\n", e.what());
-    return kExitRunFailed;
-  }
-  return kExitBadInput;
+    return cmdRun(deckPath, sets, outDir, quiet);
+  });
 }
 
 }  // namespace cesf::app

@@ -108,6 +108,9 @@ bool OutputSchedule::plotDue(long step, double t) {
 
 RunSummary runDeck(const io::Deck& deck, const RunOptions& opts) {
   const std::string physics = deck.getString("run.physics");
+  if (physics == "riemann")
+    throw InputError("run.physics = \"riemann\": this build of cesf run has no multi-material integrator "
+                     "yet; evaluate the exact solution of the deck with cesf-exact");
   if (physics != "advection") throw InputError("run.physics = \"" + physics + "\" is not available in this build");
   switch (deck.dim()) {
     case 1: return runAdvection<1>(deck, opts);

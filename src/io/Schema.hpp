@@ -22,9 +22,9 @@
 /// \endcode
 ///
 /// Caveat: cesf_lib is a static library, so the linker drops an object file nobody
-/// references, and with it its static registrar. Put the registrar in a source file
-/// that the program uses anyway (e.g. next to the module's integrator), or call the
-/// registration function explicitly before the first deck is read. Adding a section,
+/// references, and with it its static registrar. cesf therefore calls each module's
+/// registration function explicitly from app::registerModuleSchemas()
+/// (src/app/ModuleSchemas.cpp), which every executable runs before its first deck. Adding a section,
 /// key, variant or rule twice is a LogicError.
 ///
 /// ## What validation does

@@ -3,9 +3,11 @@
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
+#include "app/ModuleSchemas.hpp"
 #include "parallel/Mpi.hpp"
 
 int main(int argc, char** argv) {
   cesf::mpi::Environment env(&argc, &argv);
+  cesf::app::registerModuleSchemas();  // the decks the tests read may use any module
   return Catch::Session().run(argc, argv);
 }

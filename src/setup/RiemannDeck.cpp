@@ -1,0 +1,148 @@
+#include "setup/RiemannDeck.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+
+#include "core/Error.hpp"
+#include "io/DeckSchema.hpp"
+
+namespace cesf::setup {
+namespace {
+
+using io::KeySpec;
+using io::Length;
+using io::NumRange;
+using io::TableSpec;
+
+std::shared_ptr<TableSpec> sideSpec(const char* which) {
+  auto t = TableSpec::make(fmt::format("The initial state on the {} of x0.", which));
+  t->add(KeySpec::string("material", "a [[material]] name, or \"vacuum\"").required());
+  t->add(KeySpec::reals("v", "velocity [km/s]").byDefaultEach(0.0).withLength(Length::point()));
+  t->add(KeySpec::real("rho", "density [g/cc]; for a solid, sets g = (rho/rho0)^(1/3) I")
+             .optional()
+             .in(NumRange::greaterThan(0)));
+  t->add(KeySpec::real("p", "pressure [GPa] (fluids; give p or e)").optional().in(NumRange::atLeast(0)));
+  t->add(KeySpec::real("e", "specific internal energy [kJ/g]; a solid without it has the thermal "
+                            "energy of eq. (111) zero (eq. 121)")
+             .optional());
+  t->add(KeySpec::real("Q", "chemical energy still to be released [kJ/g] (fluids), eq. (92)")
+             .byDefault(0.0)
+             .in(NumRange::atLeast(0)));
+  t->add(KeySpec::reals("g", "diagonal of the inverse deformation g (solids, uniaxial strain)")
+             .optional()
+             .withLength(Length::exactly(3))
+             .in(NumRange::greaterThan(0)));
+  t->add(KeySpec::reals("Fp", "diagonal of the plastic deformation Fp (solids; product 1)")
+             .byDefaultEach(1.0)
+             .withLength(Length::exactly(3))
+             .in(NumRange::greaterThan(0)));
+  t->add(KeySpec::real("kappa", "work-hardening parameter kappa (solids), eq. (119b)")
+             .byDefault(0.0)
+             .in(NumRange::atLeast(0)));
+  return t;
+}
+
+// Checks one side against the declared materials (RuleContext).
+void checkSide(io::RuleContext& c, const std::string& side, const std::set<std::string>& gases,
+               const std::set<std::string>& solids) {
+  const std::string path = "riemann." + side;
+  auto mat = c.string(path + ".material");
+  if (!mat) return;
+  const bool vac = *mat == "vacuum", gas = gases.count(*mat) > 0, solid = solids.count(*mat) > 0;
+  if (!vac && !gas && !solid) {
+    c.error(path + ".material", fmt::format("{}.material = \"{}\" names no [[material]] (and is not \"vacuum\")",
+                                            path, *mat));
+    return;
+  }
+  auto forbid = [&](const char* key, const char* why) {
+    if (c.node(path + "." + key)) c.error(path + "." + key, fmt::format("{}.{} is not used {}", path, key, why));
+  };
+  if (vac) {
+    for (const char* k : {"rho", "p", "e", "g"}) forbid(k, "for vacuum");
+    return;
+  }
+  if (gas) {
+    forbid("g", "for a fluid");
+    if (!c.node(path + ".rho")) c.error(path, fmt::format("{}.rho is required for the fluid \"{}\"", path, *mat));
+    const bool hp = c.node(path + ".p") != nullptr, he = c.node(path + ".e") != nullptr;
+    if (hp == he)
+      c.error(path, fmt::format("{}: give exactly one of p and e for the fluid \"{}\"", path, *mat));
+    return;
+  }
+  forbid("p", "for a solid (its stress follows from g, Fp, kappa and e)");
+  if (c.node(path + ".rho") && c.node(path + ".g"))
+    c.error(path + ".g", fmt::format("{}: give rho or g, not both", path));
+  if (auto fp = c.reals(path + ".Fp"); fp && fp->size() == 3) {
+    const double det = (*fp)[0] * (*fp)[1] * (*fp)[2];
+    if (std::abs(det - 1.0) > 1e-12)  // det Fᵖ = 1 (plastic flow is isochoric, §5.2.2)
+      c.error(path + ".Fp", fmt::format("{}.Fp has product {} but det Fp = 1 is required", path, det));
+  }
+}
+
+}  // namespace
+
+void registerRiemannKeys(io::Schema& s) {
+  TableSpec& r = s.addSection("riemann", "A planar Riemann problem along x (Tables II, III): two states "
+                                         "meeting at x0. Evaluated exactly by cesf-exact.",
+                              io::Presence::Optional);
+  r.add(KeySpec::real("x0", "initial interface position [length]").required());
+  r.add(KeySpec::boolean("stick", "two solids stick (carry tension) across the interface").byDefault(true));
+  r.add(KeySpec::table("left", sideSpec("left"), "state on x < x0").required());
+  r.add(KeySpec::table("right", sideSpec("right"), "state on x > x0").required());
+  s.allowValue("run.physics", "riemann");
+  s.addRule({"riemann-materials", "riemann.left/right.material name declared [[material]]s or \"vacuum\", "
+                                  "with the state keys their model needs",
+             [](io::RuleContext& c) {
+               if (!c.node("riemann")) return;
+               std::set<std::string> gases, solids;
+               for (std::size_t i = 0; i < c.count("material"); ++i) {
+                 const std::string p = fmt::format("material[{}]", i);
+                 auto name = c.string(p + ".name");
+                 auto model = c.string(p + ".model");
+                 if (!name || !model) continue;
+                 (*model == "elastic-plastic-solid" ? solids : gases).insert(*name);
+               }
+               checkSide(c, "left", gases, solids);
+               checkSide(c, "right", gases, solids);
+               if (c.string("riemann.left.material").value_or("") == "vacuum" &&
+                   c.string("riemann.right.material").value_or("") == "vacuum")
+                 c.error("riemann", "riemann: both sides are vacuum");
+             }});
+  s.addRule({"riemann-physics", "run.physics = \"riemann\" needs a [riemann] section",
+             [](io::RuleContext& c) {
+               if (c.string("run.physics").value_or("") == "riemann" && !c.node("riemann"))
+                 c.error("run.physics", "run.physics = \"riemann\" needs a [riemann] section");
+             }});
+}
+
+RiemannSetup readRiemann(const io::Deck& deck) {
+  if (!deck.has("riemann")) throw InputError(deck.sourceName() + ": the deck has no [riemann] section");
+  RiemannSetup r;
+  r.x0 = deck.getReal("riemann.x0");
+  r.stick = deck.getBool("riemann.stick");
+  auto side = [&](const std::string& w) {
+    const std::string p = "riemann." + w + ".";
+    RiemannSide s;
+    s.material = deck.getString(p + "material");
+    const auto v = deck.getReals(p + "v");
+    s.v = materials::Vec3(v[0], v[1], v[2]);
+    if (deck.has(p + "rho")) s.rho = deck.getReal(p + "rho");
+    if (deck.has(p + "p")) s.p = deck.getReal(p + "p");
+    if (deck.has(p + "e")) s.e = deck.getReal(p + "e");
+    s.Q = deck.getReal(p + "Q");
+    if (deck.has(p + "g")) {
+      const auto g = deck.getReals(p + "g");
+      s.g = materials::Vec3(g[0], g[1], g[2]);
+    }
+    const auto fp = deck.getReals(p + "Fp");
+    s.Fp = materials::Vec3(fp[0], fp[1], fp[2]);
+    s.kappa = deck.getReal(p + "kappa");
+    return s;
+  };
+  r.left = side("left");
+  r.right = side("right");
+  return r;
+}
+
+}  // namespace cesf::setup
