@@ -56,6 +56,14 @@ target_link_libraries(cesf_lib PUBLIC MPI::MPI_CXX ${HDF5_C_LIBRARIES} Eigen3::E
 add_executable(cesf src/app/main.cpp)
 target_link_libraries(cesf PRIVATE cesf_lib)
 
+# --- The exact Riemann solutions (the oracles) and cesf-exact -----------------
+file(GLOB CESF_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/reference/*.cpp)
+add_library(cesf_reference STATIC ${CESF_REFERENCE_SOURCES})
+target_include_directories(cesf_reference PUBLIC ${CMAKE_SOURCE_DIR}/reference)
+target_link_libraries(cesf_reference PUBLIC cesf_lib GSL::gsl)
+add_executable(cesf-exact reference/app/main.cpp)
+target_link_libraries(cesf-exact PRIVATE cesf_reference)
+
 # --- Tests ----------------------------------------------------------------------
 enable_testing()
 add_subdirectory(tests)

@@ -30,6 +30,10 @@ run: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Regenerate the figures of paper_figures/ into $(BUILD)/figures/.
+figures: build
+	paper_figures/exact-riemann.sh $(BUILD) $(BUILD)/figures
+
 bench: build
 	@mkdir -p $(BUILD)/bench
 	$(BUILD)/bench/cesf_bench --benchmark_out=$(BUILD)/bench/results.json --benchmark_out_format=json

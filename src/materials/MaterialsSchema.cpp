@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <functional>
 #include <set>
 
@@ -93,6 +94,11 @@ void addVariant(io::TableSpec& t, const char* model, const char* description, co
                           fmt::join(presets, ", ")),
               [params, presets, model = std::string(model)](io::RuleContext& c, const std::string& path) {
                 const auto preset = c.string(path + ".preset");
+                // A name that is no preset at all is already reported by the key's oneOf check.
+                const auto gases = gasPresetNames(), solids = solidPresetNames();
+                const bool known = preset && (std::find(gases.begin(), gases.end(), *preset) != gases.end() ||
+                                              std::find(solids.begin(), solids.end(), *preset) != solids.end());
+                if (preset && !known) return;
                 if (preset) {
                   bool ok = false;
                   for (const auto& p : presets) ok = ok || p == *preset;

@@ -10,7 +10,8 @@ foreach(deck ${CESF_BAD_DECKS})
 endforeach()
 
 # The good decks pass `cesf check`.
-file(GLOB CESF_GOOD_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/decks/good/*.toml ${CMAKE_SOURCE_DIR}/examples/*.toml)
+file(GLOB CESF_GOOD_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/decks/good/*.toml ${CMAKE_SOURCE_DIR}/examples/*.toml
+  ${CMAKE_SOURCE_DIR}/verification/*/*.toml)
 foreach(deck ${CESF_GOOD_DECKS})
   get_filename_component(name ${deck} NAME_WE)
   add_test(NAME cli_check_${name} COMMAND cesf check ${deck})

@@ -90,7 +90,7 @@ model = "reacting-ideal-gas"
 preset = "copper"
 )",
                                   deck);
-  CHECK_THAT(d3, Catch::Contains("not a reacting-ideal-gas preset"));
+  CHECK_THAT(d3, Catch::Contains("is not a preset of model reacting-ideal-gas"));
   // The model's own validation still guards a deck that skipped the schema.
   toml::table raw = toml::parse("name = \"x\"\nmodel = \"elastic-plastic-solid\"\npreset = \"copper\"\nq = 0.0\n");
   CHECK_THROWS_WITH(buildMaterial(raw), Catch::Contains("material \"x\"") && Catch::Contains("q = 0"));
