@@ -1,0 +1,100 @@
+// Face Riemann solvers of the fluid phase on one core: solves per second of the
+// Colella–Glaz two-shock solver (the paper's, §4.2.1 [12]), HLLC and the exact
+// polytropic solver, each over four sets of 256 face problems: smooth near-equal states
+// (relative jumps ≤ 10⁻³, as PPM traces them in smooth flow), shocks (colliding flows),
+// rarefactions (separating flows) and a mix with contacts and strong waves.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "fluid/riemann/RiemannSolvers.hpp"
+
+using namespace cesf;
+using namespace cesf::fluid;
+
+namespace {
+
+/// A polytropic-gas face state: ρ𝓔 = P/(γ−1) (eq. 103), ρc² = γP.
+FaceState gas(Real gamma, Real rho, Real u, Real p, Real ut1, Real ut2, Real Q) {
+  FaceState s;
+  s.rho = rho;
+  s.un = u;
+  s.ut1 = ut1;
+  s.ut2 = ut2;
+  s.p = p;
+  s.rhoe = p / (gamma - 1);
+  s.Q = Q;
+  s.ks = gamma * p;
+  return s;
+}
+
+using Problems = std::vector<std::pair<FaceState, FaceState>>;
+
+/// 256 problems of one kind: 0 smooth, 1 shocks, 2 rarefactions, 3 mixed (see the file
+/// comment). γ = 1.4 or the paper's 2.85; deterministic.
+Problems problems(int kind) {
+  std::mt19937 gen(1234 + kind);
+  std::uniform_real_distribution<Real> U(-1, 1);
+  Problems v;
+  for (int k = 0; k < 256; ++k) {
+    const Real g = k % 2 ? 1.4 : 2.85;
+    const Real rho = 1 + 0.5 * U(gen), p = 1 + 0.5 * U(gen), c = std::sqrt(g * p / rho);
+    const Real u = c * U(gen), vt = U(gen), wt = U(gen), Q = 2 + U(gen);
+    const FaceState L = gas(g, rho, u, p, vt, wt, Q);
+    FaceState R;
+    switch (kind) {
+      case 0:  // smooth: relative jumps ≤ 1e-3
+        R = gas(g, rho * (1 + 1e-3 * U(gen)), u + 1e-3 * c * U(gen), p * (1 + 1e-3 * U(gen)), vt, wt, Q);
+        break;
+      case 1:  // shocks: the flows collide at up to 2c
+        R = gas(g, rho * (1 + 0.5 * U(gen)), u - c * (1 + U(gen)), p * (1 + 0.5 * U(gen)), -vt, wt, Q);
+        break;
+      case 2:  // rarefactions: the flows separate at up to 2c
+        R = gas(g, rho * (1 + 0.5 * U(gen)), u + c * (1 + U(gen)), p * (1 + 0.5 * U(gen)), -vt, wt, Q);
+        break;
+      default:  // mixed: pressure ratios up to e⁶, contacts, every wave pattern
+        if (k % 8 == 0)
+          R = gas(g, rho * std::exp(2 * U(gen)), u, p, -vt, wt, 0);
+        else
+          R = gas(g, rho * std::exp(2 * U(gen)), u + 2 * c * U(gen), p * std::exp(3 * U(gen)), -vt, wt, 0);
+        break;
+    }
+    v.emplace_back(L, R);
+  }
+  return v;
+}
+
+/// Solves per second of solver S over the problem set state.range(0); the mean
+/// iteration count of the iterative solvers as a counter.
+void runRiemann(benchmark::State& state, RiemannSolver S) {
+  const Problems v = problems(static_cast<int>(state.range(0)));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [L, R] = v[i++ & 255];
+    benchmark::DoNotOptimize(solveFace(S, L, R));
+  }
+  state.SetItemsProcessed(static_cast<long>(state.iterations()));
+  if (S != RiemannSolver::HLLC) {
+    double its = 0;
+    for (const auto& [L, R] : v)
+      its += S == RiemannSolver::ColellaGlaz ? colellaGlazStar(L, R).iterations : exactIdealGasStar(L, R).iterations;
+    state.counters["iters"] = its / static_cast<double>(v.size());
+  }
+}
+
+/// Colella–Glaz (two-shock secant iteration, fan sampling, flux).
+void BM_RiemannColellaGlaz(benchmark::State& state) { runRiemann(state, RiemannSolver::ColellaGlaz); }
+/// HLLC with Einfeldt wave speeds.
+void BM_RiemannHLLC(benchmark::State& state) { runRiemann(state, RiemannSolver::HLLC); }
+/// Exact polytropic solver (Newton to round-off, sampling at ξ = 0).
+void BM_RiemannExact(benchmark::State& state) { runRiemann(state, RiemannSolver::Exact); }
+
+// mix: 0 smooth, 1 shocks, 2 rarefactions, 3 mixed.
+BENCHMARK(BM_RiemannColellaGlaz)->ArgName("mix")->DenseRange(0, 3);
+BENCHMARK(BM_RiemannHLLC)->ArgName("mix")->DenseRange(0, 3);
+BENCHMARK(BM_RiemannExact)->ArgName("mix")->DenseRange(0, 3);
+
+}  // namespace

@@ -1,0 +1,79 @@
+// One unsplit PPM/CTU step of the fluid phase on one core (§4.2): 3D levels of 64³ and
+// 128³ cells in 32³ boxes, for PPM, PLM and Godunov with the Colella–Glaz solver, and
+// PPM with HLLC; reported as cell-updates per second. A smooth, flattening-free field
+// (a blast region would exercise the same code; the cost per cell does not depend on it).
+#include <benchmark/benchmark.h>
+
+#include <fmt/format.h>
+
+#include "app/RunFluidImpl.hpp"
+#include "app/RunSetup.hpp"
+#include "io/Deck.hpp"
+
+using namespace cesf;
+
+namespace {
+
+std::string deck(int n, const std::string& recon, const std::string& solver) {
+  return fmt::format(R"(
+[run]
+dim = 3
+t_end = 1.0
+physics = "fluid"
+[grid]
+cells = [{0}, {0}, {0}]
+max_box_size = 32
+[boundary]
+x_lo = "periodic"
+x_hi = "periodic"
+y_lo = "periodic"
+y_hi = "periodic"
+z_lo = "periodic"
+z_hi = "periodic"
+[[material]]
+name = "air"
+model = "reacting-ideal-gas"
+preset = "PBX-9404-like"
+gamma_p = 1.4
+Qdot0 = 0.0
+[fluid]
+material = "air"
+reconstruction = "{1}"
+riemann_solver = "{2}"
+[fluid.init]
+kind = "regions"
+rho = 1.0
+p = 1.0
+v = [0.2, 0.1, -0.1]
+[[fluid.init.region]]
+rho = 2.0
+p = 3.0
+shape = {{ type = "sphere", center = [0.5, 0.5, 0.5], radius = 0.25 }}
+)",
+                     n, recon, solver);
+}
+
+void BM_FluidStep3D(benchmark::State& state, const char* recon, const char* solver) {
+  const int n = static_cast<int>(state.range(0));
+  const io::Deck d = io::Deck::fromString(deck(n, recon, solver), "bench.toml");
+  const auto eos = app::fluidEos(d);
+  const fluid::FluidPhysics phys(eos, app::fluidOptions(d));
+  const PhysBC<3> bc = app::makePhysBC<3>(d, fluid::fluidParities());
+  const ProblemDomain<3> dom = app::makeDomain<3>(d, bc);
+  const BoxLayout<3> layout(dom, 32, 1);
+  fluid::FluidIntegrator<3> integ(phys, bc);
+  LevelData<3> U(layout, fluid::kNumCons, fluid::FluidIntegrator<3>::ghostWidth());
+  fluid::fillFluidInit(U, d, *eos);
+  const Real dt = integ.stableDt(U, 0.5);
+  for (auto _ : state) integ.advance(U, dt);
+  const double cells = static_cast<double>(layout.numCells());
+  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["cells"] = cells;
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_FluidStep3D, ppm_cg, "ppm", "colella-glaz")->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_FluidStep3D, plm_cg, "plm", "colella-glaz")->Arg(64)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_FluidStep3D, godunov_cg, "godunov", "colella-glaz")->Arg(64)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_FluidStep3D, ppm_hllc, "ppm", "hllc")->Arg(64)->Unit(benchmark::kMillisecond)->Iterations(3);

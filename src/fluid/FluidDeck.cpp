@@ -1,0 +1,123 @@
+#include "fluid/FluidDeck.hpp"
+
+#include <fmt/format.h>
+
+#include "io/DeckSchema.hpp"
+
+namespace cesf::fluid {
+namespace {
+
+using io::KeySpec;
+using io::Length;
+using io::NumRange;
+using io::TableSpec;
+
+// The keys of a gas state (background, region, wave background).
+template <class T>
+void addStateKeys(T& t, bool required) {
+  auto rho = KeySpec::real("rho", "density [g/cc]").in(NumRange::greaterThan(0));
+  auto p = KeySpec::real("p", "pressure [GPa]").in(NumRange::greaterThan(0));
+  if (required) {
+    rho.required();
+    p.required();
+  } else {
+    rho.optional();
+    p.optional();
+  }
+  t.add(rho);
+  t.add(p);
+  t.add(KeySpec::reals("v", "velocity [km/s]").byDefaultEach(0.0).withLength(Length::point()));
+  t.add(KeySpec::real("Q", "chemical energy still to be released [kJ/g], eq. (92)")
+            .byDefault(0.0)
+            .in(NumRange::atLeast(0)));
+}
+
+}  // namespace
+
+void registerFluidKeys(io::Schema& s) {
+  TableSpec& f = s.addSection("fluid", "Single-phase gas dynamics: unsplit PPM with characteristic tracing and "
+                                       "a Riemann solver, §4.2 (run.physics = \"fluid\").",
+                                io::Presence::Optional);
+  f.add(KeySpec::string("material", "the [[material]] of the gas (a fluid model)").required());
+  f.add(KeySpec::string("reconstruction", "ppm: piecewise parabolic (§4.2.2); plm: piecewise linear; godunov: "
+                                          "first order")
+            .byDefault(std::string("ppm"))
+            .oneOf({"ppm", "plm", "godunov"}));
+  f.add(KeySpec::string("riemann_solver", "face Riemann solver: Colella-Glaz two-shock (general EOS), HLLC, or "
+                                          "exact (ideal gas)")
+            .byDefault(std::string("colella-glaz"))
+            .oneOf({"colella-glaz", "hllc", "exact"}));
+  f.add(KeySpec::boolean("flattening", "multidimensional flattening of eqs. (74)-(78) near strong shocks")
+            .byDefault(true));
+  f.add(KeySpec::boolean("split", "dimensionally split sweeps instead of the unsplit CTU (for comparisons)")
+            .byDefault(false));
+  f.add(KeySpec::reals("body_force", "body-force acceleration g in the sources of eq. (63) [mm/us^2]")
+            .byDefaultEach(0.0)
+            .withLength(Length::point()));
+
+  auto init = TableSpec::make("The initial state of the gas.");
+  init->setDiscriminator("kind", "kind of initial data");
+  init->addVariant("riemann", "The two states of [riemann], meeting at the plane axis = x0.")
+      .add(KeySpec::string("axis", "the axis normal to the initial interface").byDefault(std::string("x")).oneOf(
+          {"x", "y", "z"}));
+  {
+    io::Variant& w = init->addVariant("wave", "A small sound or entropy wave on a uniform background: "
+                                              "q = q0 + amplitude sin(2π k·(x − lo)/L) along the wave's eigenvector.");
+    w.add(KeySpec::string("wave", "sound: the u + c family; entropy: a density wave at rest in the flow")
+              .byDefault(std::string("sound"))
+              .oneOf({"sound", "entropy"}));
+    w.add(KeySpec::real("amplitude", "relative amplitude of the density perturbation [-]")
+              .byDefault(1e-5)
+              .in(NumRange::greaterThan(0)));
+    w.add(KeySpec::integers("wavevector", "whole periods across the domain in x, y, z [-]")
+              .required()
+              .withLength(Length::point()));
+    addStateKeys(w, true);
+  }
+  {
+    io::Variant& r = init->addVariant("regions", "A background state, overwritten inside each region's shape "
+                                                 "(conserved variables mixed by volume fraction in cut cells).");
+    addStateKeys(r, true);
+    auto reg = TableSpec::make("A region of the initial state.");
+    reg->add(KeySpec::table("shape", io::shapeSpec(), "where the state applies").required());
+    addStateKeys(*reg, true);
+    r.add(KeySpec::tables("region", reg, "regions applied in order over the background"));
+  }
+  f.add(KeySpec::table("init", init, "the initial data").required());
+
+  s.allowValue("run.physics", "fluid");
+  s.addRule({"fluid-needs-section", "run.physics = \"fluid\" needs a [fluid] section",
+             [](io::RuleContext& c) {
+               if (c.string("run.physics").value_or("") == "fluid" && !c.node("fluid"))
+                 c.error("run.physics", "run.physics = \"fluid\" needs a [fluid] section");
+             }});
+  s.addRule({"fluid-material", "fluid.material names a fluid [[material]]; a riemann init needs [riemann] with "
+                               "that material on both sides",
+             [](io::RuleContext& c) {
+               auto mat = c.string("fluid.material");
+               if (!mat) return;
+               bool found = false;
+               for (std::size_t i = 0; i < c.count("material"); ++i) {
+                 const std::string p = fmt::format("material[{}]", i);
+                 if (c.string(p + ".name").value_or("") != *mat) continue;
+                 found = true;
+                 if (c.string(p + ".model").value_or("") == "elastic-plastic-solid")
+                   c.error("fluid.material", fmt::format("fluid.material = \"{}\" is a solid, not a fluid", *mat));
+               }
+               if (!found)
+                 c.error("fluid.material", fmt::format("fluid.material = \"{}\" names no [[material]]", *mat));
+               if (c.string("fluid.init.kind").value_or("") != "riemann") return;
+               if (!c.node("riemann")) {
+                 c.error("fluid.init.kind", "fluid.init.kind = \"riemann\" needs a [riemann] section");
+                 return;
+               }
+               for (const char* side : {"left", "right"}) {
+                 const std::string key = fmt::format("riemann.{}.material", side);
+                 auto m = c.string(key);
+                 if (m && *m != *mat)
+                   c.error(key, fmt::format("{} = \"{}\" but the single-phase fluid is \"{}\"", key, *m, *mat));
+               }
+             }});
+}
+
+}  // namespace cesf::fluid

@@ -1,0 +1,88 @@
+#pragma once
+/// \file FluidPhysics.hpp
+/// \brief The fluid phase (§4.2, §5.1–5.2.1) as a Physics of the unsplit Godunov driver
+/// (hydro/UnsplitGodunov.hpp): conserved ↔ primitive maps with any FluidEos, PPM/PLM/
+/// Godunov tracing, the face Riemann solvers, the thermodynamic update of traced states
+/// (eqs. 59–62) and the time-centred sources of eq. (63) (reaction, eq. 106; body force).
+
+#include <memory>
+#include <string>
+
+#include "core/Real.hpp"
+#include "fluid/FluidVars.hpp"
+#include "fluid/Reconstruction.hpp"
+#include "fluid/riemann/RiemannSolvers.hpp"
+#include "grid/Box.hpp"
+#include "grid/FArray.hpp"
+#include "materials/MaterialModel.hpp"
+#include "materials/Tensor.hpp"
+
+namespace cesf::fluid {
+
+/// Choices of the fluid integrator.
+struct FluidOptions {
+  Reconstruction reconstruction = Reconstruction::PPM;  ///< §4.2.2 (PPM), or PLM, Godunov
+  RiemannSolver riemann = RiemannSolver::ColellaGlaz;   ///< face solver (Colella & Glaz 1985)
+  FlatteningParams flattening;                          ///< eqs. (74)–(78)
+  materials::Vec3 bodyForce = materials::Vec3::Zero();  ///< acceleration g [mm/µs²] in G of eq. (63)
+  /// Dimensionally split sweeps instead of the unsplit CTU (a comparison option, e.g. for
+  /// the roundness of a spherical blast; §4.2.1 explains why the paper does not split).
+  bool split = false;
+};
+
+/// The fluid Physics. Holds a shared reference to its EOS.
+class FluidPhysics {
+ public:
+  static constexpr int kNumCons = fluid::kNumCons;
+  static constexpr int kNumPrim = fluid::kNumPrim;
+  static constexpr int kNumAux = fluid::kNumAux;
+  /// Ghost cells U needs: the cells next to the box (one beyond valid) are traced, and
+  /// their flattening χ (eq. 78: the minimum over ±1 of χ̃, which reads P two cells
+  /// further by eq. 74) reads q three cells beyond them; the PPM tracing itself reads
+  /// ±2 (eq. 66 through δq of eq. 64). So 1 + 3 = 4.
+  static constexpr int kGhost = 4;
+
+  FluidPhysics(std::shared_ptr<const materials::FluidEos> eos, FluidOptions opt);
+
+  const FluidOptions& options() const { return opt_; }
+  const materials::FluidEos& eos() const { return *eos_; }
+
+  /// q and the auxiliaries (c, ρc², P_𝓔, P_ρ𝓔, Γ₁) on `cells` from U, with
+  /// 𝓔 = E − ½v·v − Q (eq. 92). RunError naming the cell and its state when ρ ≤ 0,
+  /// a value is not finite, or 𝓔 is outside the EOS.
+  template <int D>
+  void primitives(const Box<D>& cells, ConstView U, View q, View a) const;
+  /// χ of eqs. (74)–(78) (or 1 when flattening is off).
+  template <int D>
+  void flattening(const Box<D>& cells, ConstView q, ConstView a, View chi) const;
+  /// The traced states of direction d (eqs. 64–90).
+  template <int D>
+  void trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi, View qm,
+             View qp) const;
+
+  /// q → U for one state: ρ, ρv, ρ𝓔 + ½ρv·v + ρQ, ρQ (eq. 92).
+  void primToCons(const Real* q, Real* U) const;
+  /// The traced state q of a cell (auxiliaries a of that cell at tⁿ) after the conserved
+  /// increment dU (eqs. 56, 58): ρ, v, Q from U + dU, and the pressure by the update
+  /// P' = P + P_𝓔 Δ𝓔 + P_ρ𝓔 Δ(ρ𝓔) of eqs. (61)–(62) (eq. 62b read as Δ(ρ𝓔) = (ρ𝓔)' − ρ𝓔,
+  /// which makes the update exact for the ideal gas). A correction that would make ρ or P
+  /// non-positive is dropped (the state keeps its traced value: first order there).
+  void correct(const Real* q, const Real* a, const Real* dU, Real* qOut) const;
+  /// The Godunov flux through a d-face (global frame) by the chosen Riemann solver.
+  void flux(int d, const Real* qL, const Real* aL, const Real* qR, const Real* aR, Real* F) const;
+  /// Eq. (63): U1 += dt G(q̄) with q̄ = ½(q(U0) + q(U1)): the reaction (106) converts ρQ
+  /// into internal energy at fixed ρE (E includes Q), ρQ ← ρQ − ρ min(Q, Q̇(q̄) dt); the body
+  /// force adds ρ̄g to the momentum and ρ̄ v̄·g to the energy.
+  template <int D>
+  void sources(const Box<D>& cells, ConstView U0, View U1, Real dt) const;
+
+  /// The largest signal rate max_d (|v_d| + c)/Δx_d over `cells` of U (for the CFL step).
+  template <int D>
+  Real maxRate(const Box<D>& cells, ConstView U, const std::array<Real, D>& dx) const;
+
+ private:
+  std::shared_ptr<const materials::FluidEos> eos_;
+  FluidOptions opt_;
+};
+
+}  // namespace cesf::fluid

@@ -1,0 +1,113 @@
+#pragma once
+/// \file FluidPhysicsImpl.hpp
+/// \brief The box-level operations of FluidPhysics (primitives, flattening, tracing,
+/// sources, the CFL rate).
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/Error.hpp"
+#include "fluid/FluidPhysics.hpp"
+#include "materials/IdealGas.hpp"
+
+namespace cesf::fluid {
+
+template <int D>
+void FluidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a) const {
+  const materials::FluidEos& eos = *eos_;
+  forEachCell(cells, [&](int i, int j, int k) {
+    const Real rho = U(i, j, k, URHO);
+    const Real inv = 1.0 / rho;
+    const Real u = U(i, j, k, UMX) * inv, v = U(i, j, k, UMY) * inv, w = U(i, j, k, UMZ) * inv;
+    const Real Q = U(i, j, k, URHOQ) * inv;
+    const Real e = U(i, j, k, UENER) * inv - 0.5 * (u * u + v * v + w * w) - Q;  // eq. (92)
+    if (!(rho > 0) || !std::isfinite(e) || !(e > 0))
+      throw RunError(fmt::format("fluid: invalid state in cell ({}, {}, {}): rho = {:.6g}, E = {:.6g}, "
+                                 "v = ({:.6g}, {:.6g}, {:.6g}), Q = {:.6g}, internal energy {:.6g}",
+                                 i, j, k, rho, U(i, j, k, UENER) * inv, u, v, w, Q, e));
+    const Real p = eos.pressure(rho, e);
+    const Real c2 = eos.soundSpeedSquared(rho, e);
+    q(i, j, k, QRHO) = rho;
+    q(i, j, k, QU) = u;
+    q(i, j, k, QV) = v;
+    q(i, j, k, QW) = w;
+    q(i, j, k, QREINT) = rho * e;
+    q(i, j, k, QPRES) = p;
+    q(i, j, k, QQ) = Q;
+    a(i, j, k, ACS) = std::sqrt(c2);
+    a(i, j, k, AKS) = rho * c2;
+    a(i, j, k, APE) = eos.pE(rho, e);      // eq. (59)
+    a(i, j, k, APRE) = eos.pRhoE(rho, e);  // eq. (60)
+    a(i, j, k, AG1) = rho * c2 / p;
+  });
+}
+
+template <int D>
+void FluidPhysics::flattening(const Box<D>& cells, ConstView q, ConstView a, View chi) const {
+  fluid::flattening<D>(cells, q, a, chi, opt_.flattening);
+}
+
+template <int D>
+void FluidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi,
+                         View qm, View qp) const {
+  traceDirection<D>(d, cells, dt, dx, opt_.reconstruction, q, a, chi, qm, qp);
+}
+
+template <int D>
+void FluidPhysics::sources(const Box<D>& cells, ConstView U0, View U1, Real dt) const {
+  const bool force = opt_.bodyForce.squaredNorm() > 0;
+  const auto* gas = dynamic_cast<const materials::ReactingIdealGas*>(eos_.get());
+  const bool react = gas && gas->params().Qdot0 > 0;
+  if (!force && !react) return;
+  const materials::Vec3 g = opt_.bodyForce;
+  forEachCell(cells, [&](int i, int j, int k) {
+    // Eq. (63c): the average of the primitive states at tⁿ and of the preliminary tⁿ⁺¹.
+    auto prim = [&](const auto& U, Real& rho, Real v[3], Real& e, Real& Q) {
+      rho = U(i, j, k, URHO);
+      for (int c = 0; c < 3; ++c) v[c] = U(i, j, k, UMX + c) / rho;
+      Q = U(i, j, k, URHOQ) / rho;
+      e = U(i, j, k, UENER) / rho - 0.5 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - Q;
+    };
+    Real r0, v0[3], e0, Q0, r1, v1[3], e1, Q1;
+    prim(U0, r0, v0, e0, Q0);
+    prim(U1, r1, v1, e1, Q1);
+    const Real rb = 0.5 * (r0 + r1), eb = 0.5 * (e0 + e1);
+    if (react && Q1 > 0) {
+      // Eq. (106) at q̄: release min(Q, Q̇ dt) of the chemical energy into 𝓔 (E unchanged).
+      const Real dQ = gas->chemicalRelease(rb, eb, Q1, dt);
+      U1(i, j, k, URHOQ) -= r1 * dQ;
+    }
+    if (force) {
+      Real vb[3];
+      for (int c = 0; c < 3; ++c) vb[c] = 0.5 * (v0[c] + v1[c]);
+      for (int c = 0; c < 3; ++c) U1(i, j, k, UMX + c) += dt * rb * g(c);
+      U1(i, j, k, UENER) += dt * rb * (vb[0] * g(0) + vb[1] * g(1) + vb[2] * g(2));
+    }
+  });
+}
+
+template <int D>
+Real FluidPhysics::maxRate(const Box<D>& cells, ConstView U, const std::array<Real, D>& dx) const {
+  const materials::FluidEos& eos = *eos_;
+  Real rate = 0;
+  forEachCell(cells, [&](int i, int j, int k) {
+    const Real rho = U(i, j, k, URHO);
+    Real v[3], v2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      v[c] = U(i, j, k, UMX + c) / rho;
+      v2 += v[c] * v[c];
+    }
+    const Real e = U(i, j, k, UENER) / rho - 0.5 * v2 - U(i, j, k, URHOQ) / rho;
+    if (!(rho > 0) || !(e > 0) || !std::isfinite(e))
+      throw RunError(fmt::format("fluid: invalid state in cell ({}, {}, {}) while computing the time step: "
+                                 "rho = {:.6g}, internal energy {:.6g}",
+                                 i, j, k, rho, e));
+    const Real c = std::sqrt(eos.soundSpeedSquared(rho, e));
+    for (int d = 0; d < D; ++d) rate = std::max(rate, (std::fabs(v[d]) + c) / dx[d]);
+  });
+  return rate;
+}
+
+}  // namespace cesf::fluid

@@ -1,0 +1,3 @@
+// Reconstruction kernels for D = 1.
+#include "fluid/ReconstructionInstantiate.hpp"
+CESF_INSTANTIATE_RECONSTRUCTION(1)

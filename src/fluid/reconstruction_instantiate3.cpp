@@ -1,0 +1,3 @@
+// Reconstruction kernels for D = 3.
+#include "fluid/ReconstructionInstantiate.hpp"
+CESF_INSTANTIATE_RECONSTRUCTION(3)

@@ -1,0 +1,218 @@
+#pragma once
+/// \file ColellaGlaz.hpp
+/// \brief The Colella–Glaz approximate Riemann solver, the fluid-phase solver of the
+/// paper (§4.2.1: "we approximate the solution to fluid-phase Riemann problems using
+/// the method of [12]"; §5.3.3, eq. 143): the two-shock approximation in Lagrangian
+/// form, an iteration on P*, and the sampling of the approximate fan at the face.
+///
+/// References:
+///  - P. Colella, H. M. Glaz, "Efficient solution algorithms for the Riemann problem
+///    for real gases", J. Comput. Phys. 59 (1985) 264-289 (CG below).
+///  - G. H. Miller, P. Colella, J. Comput. Phys. 183 (2002) 26-82, eqs. (91)-(92) and
+///    the jump conditions (143) in Lagrangian-mass-flux form.
+///  - E. F. Toro, "Riemann Solvers and Numerical Methods for Fluid Dynamics", 3rd ed.,
+///    §4.3 (two-shock wave curves, eq. 4.20), §4.5 (sampling), §9.4.2.
+///
+/// Thermodynamics comes only from the face states (ρ, P, ρ𝓔, ρc²). Both nonlinear
+/// waves are treated as shocks: the curve of a side is u*(P*) = u ∓ (P* − P)/W with the
+/// Lagrangian mass flux W² = (P* − P)/(τ − τ*) of eq. (143). W² needs the Hugoniot of
+/// the side's EOS; CG close it with γ_e = 1 + P/ρ𝓔 taken linear in (P*−P)/(P*+P). Here
+/// the closure is a LOCAL STIFFENED GAS instead, P + π = (γ̂ − 1)(ρ𝓔 + π), fitted to
+/// the state's ρ𝓔, P and ρc² = γ̂(P + π):
+///     γ̂ = 1 + ρc²/(ρ𝓔 + P),   W² = ρ (ρc² + ½(γ̂ + 1)(P* − P)),
+/// (Toro eq. 4.20 in P + π), which is
+///  - the exact Hugoniot of the ideal gas (γ̂ = γ, π = 0) and of the stiffened gas, the
+///    two fluid EOS of cesf, so a problem of two shocks is solved exactly;
+///  - W → C = sqrt(ρ·ρc²) as P* → P (the acoustic limit, from the states' ρc²);
+///  - linear in P*, positive and increasing: u*(P*) is monotone, and dP/du has the exact
+///    form Z = 2W³/(W² + C²).
+/// CG's closure, by contrast, has a pole where P* + P = γ̇ρ𝓔, i.e. in any expansion below
+/// P(1 − 2γ_e/Γ) when Γ = ρc²/P > 2γ_e — as for water-like stiffened gases (γ_e ≈ 1.9,
+/// Γ ≈ 7): there its u*(P*) is discontinuous and non-monotone and its iteration fails.
+/// A rarefaction is replaced by the Hugoniot through the same P*, which osculates the
+/// isentrope to second order: u*(P*) and P* are in error by O((ΔP/P)³).
+///
+/// Choices:
+///  - with an exact derivative at hand, the iteration is Newton's (CG's secant exists
+///    because their W has none), from the acoustic estimate; a step may lower P* by at
+///    most a factor 100, and P* ≥ the floor of pressureFloor();
+///  - an expansion keeps W² ≥ ½ρ(γ̂ − 1)P, the P* → 0 value of the ideal gas (π = 0); it
+///    binds only for π < 0, a state softer than an ideal gas;
+///  - convergence: the a-posteriori error of the new Newton iterate, ~ΔP²/P, is ≤ 10⁻⁸ P*,
+///    i.e. |ΔP| ≤ 10⁻⁴ P*: a smooth face needs one step. The two-shock error itself
+///    (≈ 10⁻³ of P* for Toro's strong rarefactions) and the scheme's truncation error
+///    are far larger. At most 10 iterations; a solve that hits the cap keeps its last
+///    iterate (RiemannStar::converged = false);
+///  - the star state of the upwind side: τ* = τ − (P* − P)/W² and the Rankine–Hugoniot
+///    energy 𝓔* = 𝓔 + ½(P* + P)(τ − τ*) (eq. 143), which lies on the fitted EOS;
+///  - fans as CG: head u ∓ c, tail u* ∓ c* with c*² = γ̂(P* + π)/ρ*, and a transonic fan
+///    interpolated linearly in ξ between the side and star states (sonic-point
+///    treatment).
+
+#include <algorithm>
+#include <cmath>
+
+#include "fluid/riemann/RiemannCommon.hpp"
+
+namespace cesf::fluid {
+
+/// The iteration cap of the Colella–Glaz iteration.
+inline constexpr int kColellaGlazMaxIterations = 10;
+/// The relative tolerance of the Colella–Glaz iteration on the estimated error of P*.
+inline constexpr Real kColellaGlazTolerance = 1e-8;
+
+namespace cg {
+
+/// The per-side constants of the two-shock curve.
+struct Side {
+  Real rho, u, p, rhoe, ks;
+  Real tau;    ///< τ = 1/ρ
+  Real C2;     ///< C² = ρ·ρc², the Lagrangian sound speed (acoustic impedance) squared
+  Real C;      ///< C
+  Real gam;    ///< γ̂ = 1 + ρc²/(ρ𝓔 + P), the local stiffened-gas γ
+  Real b;      ///< ½ρ(γ̂ + 1) = dW²/dP*
+  Real w2min;  ///< ½ρ(γ̂ − 1)P, the lower bound of W² in an expansion
+};
+
+/// Step 1. The constants of one side.
+inline Side side(const FaceState& s) {
+  Side c;
+  c.rho = s.rho;
+  c.u = s.un;
+  c.p = s.p;
+  c.rhoe = s.rhoe;
+  c.ks = s.ks;
+  c.tau = 1 / s.rho;
+  c.C2 = s.rho * s.ks;
+  c.C = std::sqrt(c.C2);
+  c.gam = 1 + s.ks / (s.rhoe + s.p);
+  c.b = 0.5 * s.rho * (c.gam + 1);
+  c.w2min = 0.5 * s.rho * (c.gam - 1) * s.p;
+  return c;
+}
+
+/// W² of side `s` at P* (eq. 143 on the local stiffened gas; see the file comment).
+/// `floored` tells whether the expansion bound was used (W then constant in P*).
+inline Real waveW2(const Side& s, Real pstar, bool& floored) {
+  const Real w2 = s.C2 + s.b * (pstar - s.p);
+  floored = !(w2 >= s.w2min);
+  return floored ? s.w2min : w2;
+}
+
+/// Steps 2–3. P* and u* by Newton's iteration on u*_R(P*) − u*_L(P*) = 0, with
+/// u*_L = u_L − (P* − P_L)/W_L, u*_R = u_R + (P* − P_R)/W_R (eq. 143).
+inline RiemannStar solveStar(const Side& l, const Side& r, Real pfloor) {
+  // Step 2. The acoustic (linearised) estimate, floored.
+  Real p = (r.C * l.p + l.C * r.p + (l.C * r.C) * (l.u - r.u)) / (l.C + r.C);
+  if (!(p > pfloor)) p = pfloor;
+
+  RiemannStar st;
+  for (int it = 1; it <= kColellaGlazMaxIterations; ++it) {
+    // Step 3a. The wave curves at the current P*.
+    bool fL, fR;
+    const Real w2L = waveW2(l, p, fL), w2R = waveW2(r, p, fR);
+    const Real qL = 1 / w2L, qR = 1 / w2R;                // 1/W²
+    const Real iwL = std::sqrt(qL), iwR = std::sqrt(qR);  // 1/W
+    const Real uL = l.u - (p - l.p) * iwL;
+    const Real uR = r.u + (p - r.p) * iwR;
+    // Step 3b. The exact slopes 1/Z = |du/dP| of the curves: (1 + C²/W²)/(2W), or 1/W
+    // where the expansion bound holds W constant.
+    const Real izL = fL ? iwL : 0.5 * iwL * (1 + l.C2 * qL);
+    const Real izR = fR ? iwR : 0.5 * iwR * (1 + r.C2 * qR);
+    // Step 3c. The Newton update, with damping of large drops and the floor.
+    const Real g = uR - uL;
+    Real pNew = p - g / (izL + izR);
+    if (!(pNew >= 0.01 * p)) pNew = 0.01 * p;  // at most a factor 100 down per step
+    if (pNew < pfloor) pNew = pfloor;
+    const Real dp = pNew - p;
+    st.iterations = it;
+    // Step 3d. Convergence: the new iterate's error ~ ΔP²/P* ≤ tol·P*.
+    const bool conv = dp * dp <= kColellaGlazTolerance * pNew * pNew;
+    if (conv || it == kColellaGlazMaxIterations) {
+      // u* from both curves linearised to the final P* (symmetric in L, R).
+      st.converged = conv;
+      st.p = pNew;
+      st.u = 0.5 * ((uL - dp * izL) + (uR + dp * izR));
+      st.vacuum = pNew <= pfloor && g > 0;  // the curves do not meet: cavitation
+      return st;
+    }
+    p = pNew;
+  }
+  return st;  // not reached
+}
+
+}  // namespace cg
+
+/// P* and u* of the Colella–Glaz two-shock iteration, with its iteration count (for
+/// tests and diagnostics). RunError naming both states when one is inadmissible.
+inline RiemannStar colellaGlazStar(const FaceState& L, const FaceState& R) {
+  checkFaceStates("Colella-Glaz", L, R);
+  return cg::solveStar(cg::side(L), cg::side(R), pressureFloor(L, R));
+}
+
+/// The Godunov flux of the Colella–Glaz solver through a face: the state at ξ = x/t = 0
+/// of the approximate fan, its flux F (eq. 91), and u*, P* in `un`, `p`.
+/// RunError naming both states when one is inadmissible.
+inline FaceFlux colellaGlazFlux(const FaceState& L, const FaceState& R) {
+  // Step 1. Validity (one branch) and per-side constants.
+  checkFaceStates("Colella-Glaz", L, R);
+  const cg::Side l = cg::side(L), r = cg::side(R);
+  // Steps 2–3. P*, u*.
+  const RiemannStar st = cg::solveStar(l, r, pressureFloor(L, R));
+  const Real ps = st.p, us = st.u;
+
+  // Step 4. The star state of the upwind side (the side the contact leaves behind the
+  // face): τ* = τ − ΔP/W², i.e. ρ* = W²/(W²τ − ΔP), and 𝓔* = 𝓔 + ½(P* + P)(τ − τ*)
+  // with ρ*(τ − τ*) = ΔP/(W²τ − ΔP) (eq. 143).
+  const bool fromLeft = us >= 0;
+  const FaceState& s = fromLeft ? L : R;
+  const cg::Side& c = fromLeft ? l : r;
+  const Real sg = fromLeft ? -1 : 1;  // the wave moves in direction sg from the contact
+  const Real dp = ps - c.p;
+  bool floored;
+  const Real w2 = cg::waveW2(c, ps, floored);
+  const Real inv = 1 / (w2 * c.tau - dp);
+  const Real rhoStar = w2 * inv;
+  const Real rhoeStar = rhoStar * c.rhoe * c.tau + 0.5 * (ps + c.p) * (dp * inv);
+
+  // Step 5. Sample the wave at ξ = 0 with outward speeds a = sg·λ (a ≤ 0: the face is
+  // outside the wave, in the initial state; a ≥ 0 at the inner edge: in the star state).
+  Real frac;  // weight of the star state
+  const Real su = sg * c.u;
+  if (dp > 0) {
+    // A shock, outward speed su + Wτ > 0 ⟺ su ≥ 0 or W²τ² > u².
+    frac = (su >= 0 || w2 * (c.tau * c.tau) > c.u * c.u) ? 1 : 0;
+  } else {
+    // A rarefaction: head u ± c, tail u* ± c* with c*²ρ* = γ̂(P* + π) = ρc² + γ̂ΔP; the
+    // tail test sg·u* + c* ≥ 0 is made on squares, c* is formed only in a transonic fan.
+    const Real aHead = su + c.C * c.tau;
+    const Real sus = sg * us;
+    const Real cs2rho = c.ks + c.gam * dp;
+    if (aHead <= 0)
+      frac = 0;
+    else if (sus >= 0 || cs2rho >= (us * us) * rhoStar)
+      frac = 1;
+    else
+      frac = aHead / (aHead - (sus + std::sqrt(std::max(cs2rho, Real(0)) / rhoStar)));
+  }
+  Real rf, uf, pf, ref;
+  if (frac == 0) {
+    rf = c.rho, uf = c.u, pf = c.p, ref = c.rhoe;
+  } else if (frac == 1) {
+    rf = rhoStar, uf = us, pf = ps, ref = rhoeStar;
+  } else {
+    rf = c.rho + frac * (rhoStar - c.rho);
+    uf = c.u + frac * (us - c.u);
+    pf = c.p + frac * dp;
+    ref = c.rhoe + frac * (rhoeStar - c.rhoe);
+  }
+
+  // Step 6. The flux of the face state; tangential velocities and Q are upwinded with
+  // the contact.
+  FaceFlux F = physicalFlux(rf, uf, s.ut1, s.ut2, ref, pf, s.Q);
+  F.un = us;
+  F.p = ps;
+  return F;
+}
+
+}  // namespace cesf::fluid

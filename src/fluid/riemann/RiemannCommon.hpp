@@ -1,0 +1,100 @@
+#pragma once
+/// \file RiemannCommon.hpp
+/// \brief Pieces shared by the face Riemann solvers of the fluid phase: the physical
+/// flux of a face state (eq. 91 in the face frame), the one-branch validity check of
+/// the two input states, and the star-state summary the iterative solvers report.
+///
+/// References:
+///  - G. H. Miller, P. Colella, "A conservative three-dimensional Eulerian method for
+///    coupled solid-fluid shock capturing", J. Comput. Phys. 183 (2002) 26-82:
+///    conserved variables and fluxes, eqs. (91)-(92).
+///  - E. F. Toro, "Riemann Solvers and Numerical Methods for Fluid Dynamics", 3rd ed.,
+///    Springer 2009, eq. (3.72): the Euler flux with passive scalars.
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/Error.hpp"
+#include "core/Real.hpp"
+#include "fluid/FluidVars.hpp"
+
+namespace cesf::fluid {
+
+/// The interface (star) values of an iterative solver, with its iteration record.
+struct RiemannStar {
+  Real p = 0;              ///< P*, the pressure between the two nonlinear waves
+  Real u = 0;              ///< u*, the contact (normal) velocity
+  int iterations = 0;      ///< P* updates made
+  bool converged = false;  ///< true when the convergence test was met
+  bool vacuum = false;     ///< true when the waves do not meet (cavitation or vacuum)
+};
+
+/// The physical flux F(q) through a face of normal velocity `u` (eq. 91 in the face
+/// frame): (ρu, ρu² + P, ρu v_t1, ρu v_t2, u(ρE + P), ρuQ), with
+/// ρE = ρ𝓔 + ½ρ|v|² + ρQ (eq. 92). `un` and `p` of the result are set to `u`, `p`.
+inline FaceFlux physicalFlux(Real rho, Real u, Real ut1, Real ut2, Real rhoe, Real p, Real Q) {
+  FaceFlux F;
+  const Real m = rho * u;
+  const Real rhoE = rhoe + 0.5 * rho * (u * u + ut1 * ut1 + ut2 * ut2) + rho * Q;  // eq. (92)
+  F.f[URHO] = m;
+  F.f[UMX] = m * u + p;
+  F.f[UMY] = m * ut1;
+  F.f[UMZ] = m * ut2;
+  F.f[UENER] = u * (rhoE + p);
+  F.f[URHOQ] = m * Q;
+  F.un = u;
+  F.p = p;
+  return F;
+}
+
+/// The physical flux of a whole face state (its own un, ut1, ut2, ρ𝓔, P, Q).
+inline FaceFlux physicalFlux(const FaceState& s) {
+  return physicalFlux(s.rho, s.un, s.ut1, s.ut2, s.rhoe, s.p, s.Q);
+}
+
+/// True when a face state is admissible for the solvers: every entry finite, ρ > 0,
+/// ρ𝓔 > 0, P ≥ 0, ρc² > 0. (The exact solver's γ = 1 + P/ρ𝓔 needs ρ𝓔 > 0, the
+/// Colella–Glaz fit γ̂ = 1 + ρc²/(ρ𝓔 + P) needs ρ𝓔 + P > 0; an ideal gas has ρ𝓔 > 0
+/// whenever ρc² > 0.) Written without short-circuits so that the caller tests it with
+/// one branch.
+inline bool admissible(const FaceState& s) {
+  const Real sum = s.rho + s.un + s.ut1 + s.ut2 + s.rhoe + s.p + s.Q + s.ks;
+  return static_cast<bool>(static_cast<int>(std::isfinite(sum)) & static_cast<int>(s.rho > 0) &
+                           static_cast<int>(s.rhoe > 0) & static_cast<int>(s.p >= 0) &
+                           static_cast<int>(s.ks > 0));
+}
+
+/// "rho=… un=… ut1=… ut2=… rhoe=… P=… Q=… ks=…", 17 significant digits.
+inline std::string describeFaceState(const FaceState& s) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "rho=%.17g un=%.17g ut1=%.17g ut2=%.17g rhoe=%.17g P=%.17g Q=%.17g ks=%.17g",
+                s.rho, s.un, s.ut1, s.ut2, s.rhoe, s.p, s.Q, s.ks);
+  return buf;
+}
+
+/// Throws the RunError of an inadmissible pair of face states, naming the solver and
+/// both states. Kept out of line of the solvers' fast path.
+[[noreturn, gnu::cold, gnu::noinline]] inline void throwInadmissibleFaceStates(const char* solver,
+                                                                              const FaceState& L,
+                                                                              const FaceState& R) {
+  throw RunError(std::string(solver) +
+                 " Riemann solver: unphysical face state (needs finite values, rho > 0, rhoe > 0, "
+                 "P >= 0, ks > 0): left {" +
+                 describeFaceState(L) + "}, right {" + describeFaceState(R) + "}");
+}
+
+/// The validity check of every solver: one branch on the fast path.
+inline void checkFaceStates(const char* solver, const FaceState& L, const FaceState& R) {
+  if (!(admissible(L) & admissible(R))) [[unlikely]]
+    throwInadmissibleFaceStates(solver, L, R);
+}
+
+/// The small positive floor of P* shared by the solvers: 10⁻¹² of the pressure scale
+/// P_L + P_R + ρc²_L + ρc²_R (positive for admissible states). Far below any P* a
+/// resolvable flow reaches; it keeps near-vacuum states finite.
+inline Real pressureFloor(const FaceState& L, const FaceState& R) {
+  return 1e-12 * (L.p + R.p + L.ks + R.ks);
+}
+
+}  // namespace cesf::fluid
