@@ -2,6 +2,8 @@
 // periodic 3D level (every box has a full ghost shell), and of the Copier build.
 #include <benchmark/benchmark.h>
 
+#include "app/ModuleSchemas.hpp"
+
 #include "grid/LevelData.hpp"
 #include "parallel/Mpi.hpp"
 
@@ -78,6 +80,7 @@ BENCHMARK(BM_CopierBruteForce3D)->Args({128, 32})->Args({256, 32})->Unit(benchma
 // benchmarks): the grid code calls MPI even on one rank, so MPI is initialized first.
 int main(int argc, char** argv) {
   cesf::mpi::Environment env(&argc, &argv);
+  cesf::app::registerModuleSchemas();  // benchmarks build their set-ups from decks
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

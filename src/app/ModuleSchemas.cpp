@@ -1,5 +1,6 @@
 #include "app/ModuleSchemas.hpp"
 
+#include "fluid/FluidDeck.hpp"
 #include "io/Schema.hpp"
 #include "materials/MaterialsSchema.hpp"
 #include "setup/RiemannDeck.hpp"
@@ -11,6 +12,7 @@ void registerModuleSchemas() {
     io::Schema& s = io::globalSchema();
     materials::registerMaterialKeys(s);
     setup::registerRiemannKeys(s);
+    fluid::registerFluidKeys(s);
     return true;
   }();
   (void)done;

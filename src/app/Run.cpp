@@ -111,6 +111,13 @@ RunSummary runDeck(const io::Deck& deck, const RunOptions& opts) {
   if (physics == "riemann")
     throw InputError("run.physics = \"riemann\": this build of cesf run has no multi-material integrator "
                      "yet; evaluate the exact solution of the deck with cesf-exact");
+  if (physics == "fluid") {
+    switch (deck.dim()) {
+      case 1: return runFluid<1>(deck, opts);
+      case 2: return runFluid<2>(deck, opts);
+      case 3: return runFluid<3>(deck, opts);
+    }
+  }
   if (physics != "advection") throw InputError("run.physics = \"" + physics + "\" is not available in this build");
   switch (deck.dim()) {
     case 1: return runAdvection<1>(deck, opts);

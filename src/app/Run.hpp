@@ -47,4 +47,8 @@ RunSummary runDeck(const io::Deck& deck, const RunOptions& opts);
 template <int D>
 RunSummary runAdvection(const io::Deck& deck, const RunOptions& opts);
 
+/// The single-phase fluid run for dimension D (explicitly instantiated for 1, 2, 3).
+template <int D>
+RunSummary runFluid(const io::Deck& deck, const RunOptions& opts);
+
 }  // namespace cesf::app

@@ -24,6 +24,16 @@ set_tests_properties(cli_help_run PROPERTIES PASS_REGULAR_EXPRESSION "--set")
 add_test(NAME cli_unknown_option COMMAND cesf run --no-such-flag x.toml)
 set_tests_properties(cli_unknown_option PROPERTIES WILL_FAIL TRUE)
 
+# The same for the fluid: a 2D blast (reflecting and outflow faces, 12 Riemann solves
+# per cell in every box) is bitwise the same on 1 and 2 ranks and for 8- and 32-cell boxes.
+add_test(NAME cli_fluid_run_outputs
+  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DPYTHON=/usr/bin/python3 -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/test-runs-fluid
+          -DDECK=${CMAKE_SOURCE_DIR}/verification/spherical-blast/blast-2d.toml -DCELLS=[40,40] -DTEND=0.05
+          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
+set_tests_properties(cli_fluid_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
+  ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # docs/deck-reference.md is what `cesf deck-reference` prints today.
 add_test(NAME docs_deck_reference_current
   COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DDOC=${CMAKE_SOURCE_DIR}/docs/deck-reference.md

@@ -1,8 +1,19 @@
 # A small 2D run of the default scene, on one rank with 32-cell boxes, on one rank
 # with 8-cell boxes, and on two ranks; then compare_runs.py checks the outputs and
 # that the final values agree bit for bit across box sizes and rank counts.
-set(deck ${SRC}/examples/advection-2d.toml)
-set(common --set grid.cells=[48,48] --set run.t_end=0.25 --set output.plot_interval=0 -q)
+# -DDECK=... -DCELLS=[n,n] -DTEND=t run another 2D deck the same way.
+if(DEFINED DECK)
+  set(deck ${DECK})
+else()
+  set(deck ${SRC}/examples/advection-2d.toml)
+endif()
+if(NOT DEFINED CELLS)
+  set(CELLS [48,48])
+endif()
+if(NOT DEFINED TEND)
+  set(TEND 0.25)
+endif()
+set(common --set grid.cells=${CELLS} --set run.t_end=${TEND} --set output.plot_interval=0 -q)
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${CESF} run ${deck} ${common} --out ${WORK}/serial RESULT_VARIABLE rc1)
 execute_process(COMMAND ${CESF} run ${deck} ${common} --set grid.max_box_size=8 --out ${WORK}/boxes8 RESULT_VARIABLE rc2)

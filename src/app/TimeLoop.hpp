@@ -1,0 +1,69 @@
+#pragma once
+/// \file TimeLoop.hpp
+/// \brief The time loop every run shares: CFL step, advance, checks, log, outputs, summary.
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "app/Progress.hpp"
+#include "app/Run.hpp"
+#include "app/RunSetup.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/RunLog.hpp"
+#include "parallel/Mpi.hpp"
+
+namespace cesf::app {
+
+/// Runs from t = 0 to run.t_end (or run.max_steps) and fills `sum` (steps, times, cell
+/// updates, totals, summary.json):
+/// - `stableDt()` is the stable step at CFL number 1; the step is run.cfl times it,
+///   shortened to land on t_end;
+/// - `advance(dt)` takes one step; `check(step, t)` stops the run with a RunError
+///   diagnosis (the outputs already written stay intact);
+/// - `write(step, t, dt)` writes the outputs, at t = 0, when `out` says, and at the end;
+/// - `totals()` are the conserved totals (named `names`) compared at start and end.
+template <class StableDt, class Advance, class Check, class Write, class Totals>
+void runTimeLoop(const io::Deck& deck, const RunOptions& opts, OutputSchedule& out, io::RunLog& log,
+                 RunSummary& sum, const std::vector<std::string>& names, StableDt&& stableDt, Advance&& advance,
+                 Check&& check, Write&& write, Totals&& totals) {
+  using clock = std::chrono::steady_clock;
+  const auto wallStart = clock::now();
+  const std::vector<Real> initial = totals();
+  const Real tEnd = deck.getReal("run.t_end"), cfl = deck.getReal("run.cfl");
+  const long maxSteps = deck.getInt("run.max_steps");
+  ProgressBar bar(opts.progress && mpi::isRoot());
+  Real t = 0, dt = 0;
+  long step = 0, lastOutput = 0;
+  write(step, t, dt);
+  while (t < tEnd * (1 - 1e-14) && step < maxSteps) {
+    const auto t0 = clock::now();
+    const Real dtStable1 = stableDt();  // the step at CFL number 1
+    dt = std::min(cfl * dtStable1, tEnd - t);
+    advance(dt);
+    t = (tEnd - t - dt <= 0) ? tEnd : t + dt;
+    ++step;
+    sum.cellUpdates += static_cast<double>(sum.cells);
+    check(step, t);
+    const double wallStep = std::chrono::duration<double>(clock::now() - t0).count();
+    log.step(step, t, dt, dt / dtStable1, sum.cells, wallStep);
+    if (out.plotDue(step, t)) {
+      write(step, t, dt);
+      lastOutput = step;
+    }
+    bar.update(t / tEnd, t, step);
+  }
+  bar.finish();
+  if (lastOutput != step) write(step, t, dt);  // the final state, always
+  const std::vector<Real> final = totals();
+  for (std::size_t s = 0; s < names.size(); ++s) sum.totals.push_back({names[s], initial[s], final[s]});
+  sum.steps = step;
+  sum.tFinal = t;
+  sum.wallSeconds = std::chrono::duration<double>(clock::now() - wallStart).count();
+  log.footer(fmt::format("done: {} steps to t = {:.6g} in {}, {:.3g} cell-updates/s", step, t,
+                         formatDuration(sum.wallSeconds), sum.cellUpdatesPerSecond()));
+  if (mpi::isRoot()) io::writeFileAtomic(out.path("summary.json"), sum.json());
+}
+
+}  // namespace cesf::app
