@@ -46,6 +46,10 @@ void FluidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a) 
 
 template <int D>
 void FluidPhysics::flattening(const Box<D>& cells, ConstView q, ConstView a, View chi) const {
+  if (!opt_.flattening.enabled) {  // χ = 1: no flattening (the kernel leaves χ untouched then)
+    forEachCell(cells, [&](int i, int j, int k) { chi(i, j, k) = 1.0; });
+    return;
+  }
   fluid::flattening<D>(cells, q, a, chi, opt_.flattening);
 }
 

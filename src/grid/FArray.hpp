@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/Real.hpp"
+#include "core/Error.hpp"
 #include "grid/Box.hpp"
 
 namespace cesf {
@@ -79,6 +80,14 @@ class FArray {
     box_ = box;
     ncomp_ = ncomp;
     data_.assign(static_cast<std::size_t>(box.numPts()) * static_cast<std::size_t>(ncomp), init);
+  }
+
+  /// Moves the array to `box`, which must have the same shape as box(): no allocation,
+  /// and the values stay in place (they now belong to the shifted points). For scratch
+  /// arrays reused from box to box.
+  void rebox(const Box<D>& box) {
+    CESF_REQUIRE(box.size() == box_.size(), "FArray::rebox needs a box of the same shape");
+    box_ = box;
   }
 
   const Box<D>& box() const { return box_; }

@@ -39,6 +39,18 @@ Box<D> growExcept(Box<D> b, int skip0, int skip1 = -1) {
 template <int D, class Physics>
 void CTUWorkspace<D, Physics>::define(const Box<D>& v) {
   if (v == valid && q.nComp() == Physics::kNumPrim) return;
+  if (q.nComp() == Physics::kNumPrim && v.size() == valid.size()) {
+    // Same shape: shift every array to the new box (all of them are written before they
+    // are read in a step, so their old values do not matter).
+    const IntVect<D> s = v.lo() - valid.lo();
+    valid = v;
+    for (FArray<D>* f : {&q, &a, &chi, &U0}) f->rebox(shift(f->box(), s));
+    for (int d = 0; d < D; ++d)
+      for (FArray<D>* f : {&qm[d], &qp[d], &fPred[d], &fFinal[d]}) f->rebox(shift(f->box(), s));
+    if (D == 3)
+      for (auto& f : fSec) f.rebox(shift(f.box(), s));
+    return;
+  }
   valid = v;
   const Box<D> g = grow(v, Physics::kGhost);
   const Box<D> c1 = grow(v, 1);
