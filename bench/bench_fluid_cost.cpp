@@ -11,6 +11,7 @@
 #include "app/RunFluidImpl.hpp"
 #include "app/RunSetup.hpp"
 #include "io/Deck.hpp"
+#include "../tests/unit/fluid_test_helpers.hpp"
 
 using namespace cesf;
 
@@ -18,39 +19,16 @@ namespace {
 
 void BM_SoundWaveCost(benchmark::State& state, const char* recon) {
   const int n = static_cast<int>(state.range(0));
-  const std::string text = fmt::format(R"(
-[run]
-dim = 2
-t_end = 0.7071067811865476
-cfl = 0.8
-physics = "fluid"
-[grid]
-cells = [{0}, {0}]
-max_box_size = 32
-[boundary]
-x_lo = "periodic"
-x_hi = "periodic"
-y_lo = "periodic"
-y_hi = "periodic"
-[[material]]
-name = "air"
-model = "reacting-ideal-gas"
-preset = "PBX-9404-like"
-gamma_p = 1.4
-Qdot0 = 0.0
-[fluid]
-material = "air"
-reconstruction = "{1}"
-[fluid.init]
+  const std::string text = testing::gasDeck(2, testing::unitGrid(2, n, "periodic", "periodic"),
+                                     fmt::format("reconstruction = \"{}\"", recon), R"([fluid.init]
 kind = "wave"
 wave = "sound"
 amplitude = 1e-5
 wavevector = [1, 1, 0]
 rho = 1.0
 p = 0.7142857142857143
-)",
-                                       n, recon);
-  const io::Deck d = io::Deck::fromString(text, "sound.toml");
+)");
+  const io::Deck d = io::Deck::fromString(text, "sound.toml", {"run.t_end=0.7071067811865476"});
   const auto eos = app::fluidEos(d);
   const fluid::FluidPhysics phys(eos, app::fluidOptions(d));
   const PhysBC<2> bc = app::makePhysBC<2>(d, fluid::fluidParities());

@@ -9,38 +9,16 @@
 #include "app/RunFluidImpl.hpp"
 #include "app/RunSetup.hpp"
 #include "io/Deck.hpp"
+#include "../tests/unit/fluid_test_helpers.hpp"
 
 using namespace cesf;
 
 namespace {
 
 std::string deck(int n, const std::string& recon, const std::string& solver) {
-  return fmt::format(R"(
-[run]
-dim = 3
-t_end = 1.0
-physics = "fluid"
-[grid]
-cells = [{0}, {0}, {0}]
-max_box_size = 32
-[boundary]
-x_lo = "periodic"
-x_hi = "periodic"
-y_lo = "periodic"
-y_hi = "periodic"
-z_lo = "periodic"
-z_hi = "periodic"
-[[material]]
-name = "air"
-model = "reacting-ideal-gas"
-preset = "PBX-9404-like"
-gamma_p = 1.4
-Qdot0 = 0.0
-[fluid]
-material = "air"
-reconstruction = "{1}"
-riemann_solver = "{2}"
-[fluid.init]
+  return testing::gasDeck(3, testing::unitGrid(3, n, "periodic", "periodic"),
+                          fmt::format("reconstruction = \"{}\"\nriemann_solver = \"{}\"", recon, solver),
+                          R"([fluid.init]
 kind = "regions"
 rho = 1.0
 p = 1.0
@@ -48,10 +26,13 @@ v = [0.2, 0.1, -0.1]
 [[fluid.init.region]]
 rho = 2.0
 p = 3.0
-shape = {{ type = "sphere", center = [0.5, 0.5, 0.5], radius = 0.25 }}
-)",
-                     n, recon, solver);
+shape = { type = "sphere", center = [0.5, 0.5, 0.5], radius = 0.25 }
+)");
 }
+
+}  // namespace
+
+namespace {
 
 void BM_FluidStep3D(benchmark::State& state, const char* recon, const char* solver) {
   const int n = static_cast<int>(state.range(0));
