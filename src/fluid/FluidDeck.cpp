@@ -86,6 +86,17 @@ void registerFluidKeys(io::Schema& s) {
   f.add(KeySpec::table("init", init, "the initial data").required());
 
   s.allowValue("run.physics", "fluid");
+  s.addRule({"fluid-wave-in-grid", "a wave's wavevector has no components outside the grid directions",
+             [](io::RuleContext& c) {
+               if (c.string("fluid.init.kind").value_or("") != "wave") return;
+               auto k = c.reals("fluid.init.wavevector");
+               if (!k) return;
+               for (std::size_t d = static_cast<std::size_t>(c.dim()); d < k->size(); ++d)
+                 if ((*k)[d] != 0.0)
+                   c.error("fluid.init.wavevector",
+                           fmt::format("fluid.init.wavevector[{}] = {} must be 0 with run.dim = {}", d, (*k)[d],
+                                       c.dim()));
+             }});
   s.addRule({"fluid-needs-section", "run.physics = \"fluid\" needs a [fluid] section",
              [](io::RuleContext& c) {
                if (c.string("run.physics").value_or("") == "fluid" && !c.node("fluid"))
