@@ -64,6 +64,12 @@ target_link_libraries(cesf_reference PUBLIC cesf_lib GSL::gsl)
 add_executable(cesf-exact reference/app/main.cpp)
 target_link_libraries(cesf-exact PRIVATE cesf_reference)
 
+# --- Verification numerics: error norms, order fits, averaging (convergence/) ---
+file(GLOB CESF_CONVERGENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/convergence/*.cpp)
+add_library(cesf_convergence STATIC ${CESF_CONVERGENCE_SOURCES})
+target_include_directories(cesf_convergence PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(cesf_convergence PUBLIC cesf_lib)
+
 # --- Tests ----------------------------------------------------------------------
 enable_testing()
 add_subdirectory(tests)

@@ -5,7 +5,7 @@ include(Catch)
 # Serial unit tests: every tests/unit/*.cpp goes into one binary.
 file(GLOB CESF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(cesf_tests ${CESF_UNIT_TESTS})
-target_link_libraries(cesf_tests PRIVATE cesf_lib cesf_reference Catch2::Catch2)
+target_link_libraries(cesf_tests PRIVATE cesf_lib cesf_reference cesf_convergence Catch2::Catch2)
 target_compile_definitions(cesf_tests PRIVATE
   CESF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CESF_BINARY_DIR="${CMAKE_BINARY_DIR}")
 catch_discover_tests(cesf_tests)
@@ -13,7 +13,7 @@ catch_discover_tests(cesf_tests)
 # MPI tests: tests/mpi/*.cpp, one binary with its own main (MPI_Init), run on 1 and 2 ranks.
 file(GLOB CESF_MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
 add_executable(cesf_mpi_tests ${CESF_MPI_TESTS})
-target_link_libraries(cesf_mpi_tests PRIVATE cesf_lib Catch2::Catch2)
+target_link_libraries(cesf_mpi_tests PRIVATE cesf_lib cesf_convergence Catch2::Catch2)
 target_compile_definitions(cesf_mpi_tests PRIVATE
   CESF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CESF_BINARY_DIR="${CMAKE_BINARY_DIR}")
 foreach(np 1 2)
