@@ -46,16 +46,7 @@ RunSummary runAdvection(const io::Deck& deck, const RunOptions& opts) {
   sum.ranks = mpi::size();
   sum.cells = layout.numCells();
   OutputSchedule out(deck, opts.outDir);
-  auto writeOutputs = [&](long step, Real t, Real dt) {
-    const std::string plt = out.plotName(step);
-    io::writePlotfile<D>(out.path(plt), {io::PlotLevel<D>{&phi, dt, 1}}, names, t, step);
-    sum.files.push_back(plt);
-    if (out.hasLineOut()) {
-      const std::string lo = out.lineOutName(step);
-      io::writeLineOut<D>(out.path(lo), phi, names, out.lineStart(), out.lineEnd(), out.linePoints(), t);
-      sum.files.push_back(lo);
-    }
-  };
+  auto writeOutputs = [&](long step, Real t, Real dt) { writeStepOutputs(out, phi, names, step, t, dt, sum); };
   io::RunLog log(out.path("run.log"), opts.echoLog);
   log.header(fmt::format("cesf scalar advection, dim {}, {} cells in {} boxes on {} ranks, scheme {}", D, sum.cells,
                          layout.size(), sum.ranks, deck.getString("advection.scheme")));

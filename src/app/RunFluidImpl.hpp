@@ -76,14 +76,7 @@ RunSummary runFluid(const io::Deck& deck, const RunOptions& opts) {
   OutputSchedule out(deck, opts.outDir);
   auto writeOutputs = [&](long step, Real t, Real dt) {
     fillPlotFields(U, plot, *eos);
-    const std::string plt = out.plotName(step);
-    io::writePlotfile<D>(out.path(plt), {io::PlotLevel<D>{&plot, dt, 1}}, plotNames, t, step);
-    sum.files.push_back(plt);
-    if (out.hasLineOut()) {
-      const std::string lo = out.lineOutName(step);
-      io::writeLineOut<D>(out.path(lo), plot, plotNames, out.lineStart(), out.lineEnd(), out.linePoints(), t);
-      sum.files.push_back(lo);
-    }
+    writeStepOutputs(out, plot, plotNames, step, t, dt, sum);
   };
   io::RunLog log(out.path("run.log"), opts.echoLog);
   log.header(fmt::format("cesf fluid, dim {}, {} cells in {} boxes on {} ranks, {} + {}, material {}", D, sum.cells,

@@ -11,10 +11,27 @@
 #include "app/Run.hpp"
 #include "app/RunSetup.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/LineOut.hpp"
+#include "io/Plotfile.hpp"
 #include "io/RunLog.hpp"
 #include "parallel/Mpi.hpp"
 
 namespace cesf::app {
+
+/// Writes the plotfile of `level` (fields `names`) for `step`, and the line-out when the
+/// deck asks for one, and lists both in `sum.files`.
+template <int D>
+void writeStepOutputs(const OutputSchedule& out, const LevelData<D>& level, const std::vector<std::string>& names,
+                      long step, Real t, Real dt, RunSummary& sum) {
+  const std::string plt = out.plotName(step);
+  io::writePlotfile<D>(out.path(plt), {io::PlotLevel<D>{&level, dt, 1}}, names, t, step);
+  sum.files.push_back(plt);
+  if (out.hasLineOut()) {
+    const std::string lo = out.lineOutName(step);
+    io::writeLineOut<D>(out.path(lo), level, names, out.lineStart(), out.lineEnd(), out.linePoints(), t);
+    sum.files.push_back(lo);
+  }
+}
 
 /// Runs from t = 0 to run.t_end (or run.max_steps) and fills `sum` (steps, times, cell
 /// updates, totals, summary.json):

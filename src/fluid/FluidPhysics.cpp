@@ -53,23 +53,19 @@ void FluidPhysics::correct(const Real* q, const Real* a, const Real* dU, Real* q
 void FluidPhysics::flux(int d, const Real* qL, const Real* aL, const Real* qR, const Real* aR, Real* F) const {
   // Step 1. The two states in the face frame: normal d, tangential d+1, d+2 (cyclic).
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
-  FaceState L, R;
-  L.rho = qL[QRHO];
-  L.un = qL[QU + d];
-  L.ut1 = qL[QU + t1];
-  L.ut2 = qL[QU + t2];
-  L.rhoe = qL[QREINT];
-  L.p = qL[QPRES];
-  L.Q = qL[QQ];
-  L.ks = aL[AG1] * qL[QPRES];  // ρc² ≈ Γ₁ P at the traced pressure
-  R.rho = qR[QRHO];
-  R.un = qR[QU + d];
-  R.ut1 = qR[QU + t1];
-  R.ut2 = qR[QU + t2];
-  R.rhoe = qR[QREINT];
-  R.p = qR[QPRES];
-  R.Q = qR[QQ];
-  R.ks = aR[AG1] * qR[QPRES];
+  auto faceState = [&](const Real* q, const Real* a) {
+    FaceState s;
+    s.rho = q[QRHO];
+    s.un = q[QU + d];
+    s.ut1 = q[QU + t1];
+    s.ut2 = q[QU + t2];
+    s.rhoe = q[QREINT];
+    s.p = q[QPRES];
+    s.Q = q[QQ];
+    s.ks = a[AG1] * q[QPRES];  // ρc² ≈ Γ₁ P at the traced pressure
+    return s;
+  };
+  const FaceState L = faceState(qL, aL), R = faceState(qR, aR);
   // Step 2. The Riemann solve and the flux back in the global frame.
   const FaceFlux f = solveFace(opt_.riemann, L, R);
   F[URHO] = f.f[0];
