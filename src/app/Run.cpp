@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -13,8 +14,10 @@
 namespace cesf::app {
 
 double ConservedTotal::drift() const {
-  const double scale = std::max(std::abs(initial), 1e-300);
-  return (final - initial) / scale;
+  // Relative to nothing is undefined: a total that starts at 0 (momentum at rest) has
+  // no relative drift (NaN, written as null); its final value says how far it moved.
+  if (initial == 0) return std::numeric_limits<double>::quiet_NaN();
+  return (final - initial) / std::abs(initial);
 }
 
 namespace {

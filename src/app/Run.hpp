@@ -20,7 +20,8 @@ struct RunOptions {
 struct ConservedTotal {
   std::string name;
   double initial = 0, final = 0;
-  /// (final − initial) / max(|initial|, tiny): the relative drift.
+  /// (final − initial) / |initial|: the relative drift; NaN (null in summary.json)
+  /// when the initial total is 0.
   double drift() const;
 };
 
