@@ -1,0 +1,107 @@
+"""Errors, orders and acceptance verdicts of one problem's resolution set."""
+import math
+import os
+
+import numpy as np
+
+from . import fields as F
+
+NORMS = ("L1", "L2", "Linf")
+
+
+class Result:
+    """Everything the report shows of one problem: per resolution the run's figures and
+    the error norms of each field, the orders, the acceptance rows, and the arrays the
+    solution figure draws."""
+
+    def __init__(self, problem, set_name):
+        self.problem, self.set_name = problem, set_name
+        self.rows = []          # per compared resolution: dict(n, cells, h, steps, wall, rate, errors)
+        self.reference_note = ""
+        self.orders = {}        # (field, norm) -> {"pairs": [...], "ls": p}
+        self.checks = []        # dicts: field, norm, criterion, observed, ok, reason
+        self.failures = []      # run failures (text)
+        self.profiles = []      # (label, x, {field: values}) for the solution figure
+        self.reference_profile = None
+
+    @property
+    def ok(self):
+        return not self.failures and all(c["ok"] for c in self.checks)
+
+
+def _row_profile(pf, name):
+    """Values along x through the first cell row (j = k = 0) of a plotfile field."""
+    a = pf.field(name)
+    return a[(slice(None),) + (0,) * (a.ndim - 1)]
+
+
+def evaluate(problem, set_name, run_jobs, exact_jobs):
+    """run_jobs / exact_jobs: dicts n -> runs.Job (exact_jobs only for the oracle)."""
+    res = Result(problem, set_name)
+    ns = problem.resolutions[set_name]
+    bad = [j for j in list(run_jobs.values()) + list(exact_jobs.values()) if j.error]
+    if bad:
+        res.failures = [f"{j.label()}: {j.error}" for j in bad]
+        return res
+    compared = ns[:-1] if problem.reference == "self" else ns
+    fine = None
+    if problem.reference == "self":
+        fine = F.Plotfile(run_jobs[ns[-1]].plotfile())
+        res.reference_note = f"self-convergence: the finest run (N = {ns[-1]}, cells {run_jobs[ns[-1]].cells}) averaged down"
+        res.reference_profile = (f"N={ns[-1]} (reference)", fine.centres(0),
+                                 {f: _row_profile(fine, f) for f in problem.fields})
+    elif problem.reference == "oracle":
+        res.reference_note = "the exact Riemann solution (cesf-exact), averaged over each cell exactly"
+    else:
+        res.reference_note = "analytic: the exact solution at t_end is the initial state (whole periods)"
+    for n in compared:
+        job = run_jobs[n]
+        pf = F.Plotfile(job.plotfile())
+        weight = pf.field(problem.weight) if problem.weight else None
+        errors = {}
+        for f in problem.fields:
+            u = pf.field(f)
+            if problem.reference == "self":
+                ref = F.average_down(fine.field(f), ns[-1] // n)
+            elif problem.reference == "oracle":
+                if pf.dim != 1:
+                    raise ValueError(f"{problem.name}: the oracle reference needs a 1D run")
+                ref = F.exact_field(F.read_exact_cells(os.path.join(exact_jobs[n].dir, "exact-cells.csv")), f)
+            else:
+                ref = F.Plotfile(job.plotfile("initial")).field(f)
+            if ref.shape != u.shape:
+                raise ValueError(f"{problem.name} N={n}: reference shape {ref.shape} != run shape {u.shape}")
+            errors[f] = F.error_norms(u - ref, weight, pf.cell_volume())
+        s = job.summary
+        res.rows.append({"n": n, "cells": job.cells, "h": float(pf.dx[0]), "steps": s.get("steps"),
+                         "wall": s.get("wall_seconds", math.nan), "rate": s.get("cell_updates_per_second", math.nan),
+                         "cached": job.cached, "errors": errors})
+        res.profiles.append((f"N={n}", pf.centres(0), {f: _row_profile(pf, f) for f in problem.fields}))
+        if problem.reference == "oracle" and n == compared[-1]:
+            cols = F.read_exact_cells(os.path.join(exact_jobs[n].dir, "exact-cells.csv"))
+            res.reference_profile = (f"exact (N={n})", cols["x"], {f: F.exact_field(cols, f) for f in problem.fields})
+        if problem.reference == "analytic" and n == compared[-1]:
+            ini = F.Plotfile(job.plotfile("initial"))
+            res.reference_profile = (f"exact (N={n})", ini.centres(0), {f: _row_profile(ini, f) for f in problem.fields})
+    h = [r["h"] for r in res.rows]
+    for f in problem.fields:
+        for norm in NORMS:
+            e = [r["errors"][f][norm] for r in res.rows]
+            res.orders[(f, norm)] = {"pairs": F.pairwise_orders(h, e), "ls": F.least_squares_order(h, e)}
+    for a in problem.accept:
+        if set_name not in a.sets:
+            continue
+        o = res.orders[(a.field, a.norm)]
+        if a.min_order is not None:
+            order = o["ls"] if a.fit == "least-squares" else o["pairs"][-1]
+            ok = math.isfinite(order) and order >= a.min_order
+            label = "least-squares order" if a.fit == "least-squares" else f"order {res.rows[-2]['n']}→{res.rows[-1]['n']}"
+            res.checks.append({"field": a.field, "norm": a.norm, "criterion": f"{label} ≥ {a.min_order:g}",
+                               "observed": f"{order:.3f}", "ok": ok, "reason": a.reason})
+        if a.max_error is not None:
+            err = res.rows[-1]["errors"][a.field][a.norm]
+            ok = math.isfinite(err) and err <= a.max_error
+            res.checks.append({"field": a.field, "norm": a.norm,
+                               "criterion": f"error at N={res.rows[-1]['n']} ≤ {a.max_error:.3g}",
+                               "observed": f"{err:.3e}", "ok": ok, "reason": a.reason})
+    return res
