@@ -12,6 +12,7 @@ endforeach()
 # The good decks pass `cesf check`.
 file(GLOB CESF_GOOD_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/decks/good/*.toml ${CMAKE_SOURCE_DIR}/examples/*.toml
   ${CMAKE_SOURCE_DIR}/verification/*/*.toml)
+list(FILTER CESF_GOOD_DECKS EXCLUDE REGEX ".*/verify\\.toml$")  # problem files, not decks
 foreach(deck ${CESF_GOOD_DECKS})
   get_filename_component(name ${deck} NAME_WE)
   add_test(NAME cli_check_${name} COMMAND cesf check ${deck})
