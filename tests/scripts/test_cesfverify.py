@@ -1,0 +1,153 @@
+#!/usr/bin/python3
+"""Unit tests of the verification testbed's Python side (convergence/cesfverify) on
+manufactured data with known errors, and of its problem-file checks.
+
+Usage: test_cesfverify.py SOURCE_DIR WORK_DIR
+"""
+import math
+import os
+import shutil
+import sys
+import unittest
+
+import numpy as np
+
+SRC, WORK = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.join(SRC, "convergence"))
+from cesfverify import fields as F  # noqa: E402
+from cesfverify import registry  # noqa: E402
+
+# Round-off bound of a mean of n doubles: n * eps relative (n <= 1e4 here).
+TIGHT = 1e-12
+
+
+class Norms(unittest.TestCase):
+    def test_known_norms(self):
+        # e = sin(2πx) sampled at the cell centres of 1000 cells: the sampled means of |e|
+        # and e² are 2/π and 1/2 up to the midpoint rule's O(h²) ≈ 1e-6 (|sin| has a kink,
+        # so |e| is only O(h²) accurate: bound 1e-5), and max|e| = 1 up to O(h²) too.
+        x = (np.arange(1000) + 0.5) / 1000
+        n = F.error_norms(np.sin(2 * np.pi * x), volume=1e-3)
+        self.assertAlmostEqual(n["L1"], 2 / np.pi, delta=1e-5)
+        self.assertAlmostEqual(n["L2"], math.sqrt(0.5), delta=1e-5)
+        self.assertAlmostEqual(n["Linf"], 1.0, delta=1e-5)
+
+    def test_weights_exclude_empty_cells(self):
+        # Cells of weight 0 do not count; weights 1/2 count half: exact by hand.
+        e = np.array([1.0, 2.0, 100.0, 4.0])
+        w = np.array([1.0, 0.5, 0.0, 0.5])
+        n = F.error_norms(e, w, volume=2.0)
+        self.assertAlmostEqual(n["L1"], (1 + 1 + 2) / 2.0, delta=TIGHT)
+        self.assertEqual(n["Linf"], 4.0)
+        self.assertTrue(math.isnan(F.error_norms(e, np.zeros(4))["L1"]))
+
+    def test_nonfinite_error_cannot_pass(self):
+        n = F.error_norms(np.array([0.0, np.nan, 1.0]))
+        self.assertFalse(math.isfinite(n["L1"]) or math.isfinite(n["Linf"]))
+
+    def test_average_down_conserves(self):
+        rng = np.random.default_rng(1)
+        fine = rng.random((8, 12, 4))
+        coarse = F.average_down(fine, 4)
+        self.assertEqual(coarse.shape, (2, 3, 1))
+        self.assertAlmostEqual(coarse.sum() * 64, fine.sum(), delta=TIGHT * fine.sum())
+        self.assertAlmostEqual(coarse[1, 2, 0], fine[4:8, 8:12, 0:4].mean(), delta=TIGHT)
+        with self.assertRaises(ValueError):
+            F.average_down(np.zeros(10), 4)
+
+
+class Orders(unittest.TestCase):
+    def test_power_law_orders(self):
+        # e = C h^p exactly: every pairwise order and the fit are p to round-off.
+        h = [0.1, 0.05, 0.025, 0.0125]
+        for p in (0.5, 1.0, 2.0, 2.7):
+            e = [3.0 * x ** p for x in h]
+            for o in F.pairwise_orders(h, e):
+                self.assertAlmostEqual(o, p, delta=1e-12)
+            self.assertAlmostEqual(F.least_squares_order(h, e), p, delta=1e-12)
+
+    def test_least_squares_averages_scatter(self):
+        # log e = p log h + (+d, -d, +d, -d): the fit removes the zig-zag only partly;
+        # its exact value follows from the normal equations: slope = Σx0 y0 / Σx0².
+        h = np.array([1.0, 0.5, 0.25, 0.125])
+        d = np.array([0.1, -0.1, 0.1, -0.1])
+        e = np.exp(2 * np.log(h) + d)
+        x0 = np.log(h) - np.log(h).mean()
+        expect = 2 + (x0 * d).sum() / (x0 * x0).sum()
+        self.assertAlmostEqual(F.least_squares_order(h, e), expect, delta=1e-12)
+
+    def test_degenerate(self):
+        self.assertTrue(math.isnan(F.least_squares_order([0.1], [1.0])))
+        self.assertTrue(math.isnan(F.least_squares_order([0.1, 0.05], [1.0, 0.0])))
+        self.assertTrue(math.isnan(F.pairwise_orders([0.1, 0.05], [1.0, math.inf])[0]))
+
+
+GOOD = """
+[[problem]]
+name = "p"
+deck = "d.toml"
+reference = "self"
+fields = ["density"]
+quick = [8, 16, 32]
+full = [8, 16, 32, 64]
+[[problem.accept]]
+field = "density"
+min_order = 1.5
+reason = "because"
+"""
+
+
+class ProblemFiles(unittest.TestCase):
+    def make(self, text, name="case"):
+        root = os.path.join(WORK, name)
+        shutil.rmtree(root, ignore_errors=True)
+        os.makedirs(os.path.join(root, "prob"))
+        with open(os.path.join(root, "prob", "d.toml"), "w") as f:
+            f.write("[grid]\ncells = [8]\n")
+        with open(os.path.join(root, "prob", "verify.toml"), "w") as f:
+            f.write(text)
+        return root
+
+    def test_good(self):
+        (p,) = registry.discover(self.make(GOOD))
+        self.assertEqual(p.resolutions["full"], [8, 16, 32, 64])
+        self.assertEqual(p.accept[0].norm, "L1")
+
+    def bad(self, text, words):
+        with self.assertRaises(registry.RegistryError) as c:
+            registry.discover(self.make(text))
+        for w in words:
+            self.assertIn(w, str(c.exception))
+
+    def test_bad_files_are_named(self):
+        self.bad(GOOD.replace('reference = "self"', 'reference = "guess"'), ["problem 'p'", "reference", "guess"])
+        self.bad(GOOD.replace('reason = "because"', ''), ["accept[0]", "reason"])
+        self.bad(GOOD.replace("quick = [8, 16, 32]", "quick = [8, 12, 32]"), ["quick", "divide"])
+        self.bad(GOOD.replace("quick = [8, 16, 32]", "quick = [16, 8, 32]"), ["quick", "increasing"])
+        self.bad(GOOD.replace('deck = "d.toml"', 'deck = "none.toml"'), ["deck", "none.toml"])
+        self.bad(GOOD.replace('field = "density"', 'field = "pressure"'), ["accept[0]", "pressure"])
+        self.bad(GOOD.replace("min_order = 1.5", ""), ["min_order or max_error"])
+        self.bad(GOOD + "typo = 1\n", ["unknown key 'typo'"])
+        self.bad(GOOD + GOOD, ["name 'p'"])
+
+    def test_only_must_match(self):
+        with self.assertRaises(registry.RegistryError):
+            registry.discover(self.make(GOOD), only=["nothing"])
+
+
+class Registered(unittest.TestCase):
+    def test_project_registry_is_valid(self):
+        # Every verification/*/verify.toml of the project reads without error, and each
+        # problem's resolutions scale its deck's grid to whole cells.
+        from cesfverify import runs
+        problems = registry.discover(os.path.join(SRC, "verification"))
+        self.assertGreater(len(problems), 0)
+        for p in problems:
+            for s in ("quick", "full"):
+                for n in p.resolutions[s]:
+                    self.assertEqual(runs.cells_for(p, n)[0], n)
+
+
+if __name__ == "__main__":
+    os.makedirs(WORK, exist_ok=True)
+    unittest.main(argv=[sys.argv[0], "-v"])
