@@ -30,9 +30,15 @@ run: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# Regenerate the figures of paper_figures/ into $(BUILD)/figures/.
+# Run every registered verification problem's full set; report in $(BUILD)/verify/.
+# VERIFY_ARGS passes options through, e.g. VERIFY_ARGS="--only shock-tubes" or "--quick".
+VERIFY_ARGS ?=
+verify: build
+	/usr/bin/python3 convergence/verify.py --build $(BUILD) --jobs $(JOBS) $(VERIFY_ARGS)
+
+# Regenerate the figures of paper_figures/ (every script there) into $(BUILD)/figures/.
 figures: build
-	paper_figures/exact-riemann.sh $(BUILD) $(BUILD)/figures
+	@for s in paper_figures/*.sh; do echo "figures: $$s"; $$s $(BUILD) $(BUILD)/figures || exit 1; done
 
 bench: build
 	@mkdir -p $(BUILD)/bench
