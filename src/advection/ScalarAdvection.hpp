@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "advection/AdvectionKernels.hpp"
-#include "advection/FaceVelocity.hpp"
+#include "advection/FaceVelocityCache.hpp"
 #include "advection/VelocityField.hpp"
 #include "grid/LevelData.hpp"
 #include "grid/PhysBC.hpp"
@@ -85,9 +85,7 @@ class ScalarAdvection {
   AdvectionOptions opt_;
   const PhysBC<D>& bc_;
   AdvectionWorkspace ws_;
-  std::vector<FaceVelocity<D>> cache_;
-  std::vector<Real> cacheTime_;
-  std::vector<bool> cacheValid_;
+  FaceVelocityCache<D> cache_;
 };
 
 }  // namespace cesf::advection

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "advection/CTUKernelImpl.hpp"
-#include "advection/FaceVelocityImpl.hpp"
+#include "advection/FaceVelocityCache.hpp"
 #include "advection/ScalarAdvection.hpp"
 #include "advection/UpwindKernelImpl.hpp"
 #include "parallel/Mpi.hpp"
@@ -15,46 +15,21 @@ namespace cesf::advection {
 
 template <int D>
 ScalarAdvection<D>::ScalarAdvection(const VelocityField& field, AdvectionOptions opt, const PhysBC<D>& bc)
-    : field_(field), opt_(opt), bc_(bc) {}
+    : field_(field), opt_(opt), bc_(bc), cache_(field) {}
 
 template <int D>
 const FaceVelocity<D>& ScalarAdvection<D>::faceVelocity(const LevelData<D>& phi, int l, Real t) {
-  const std::size_t n = static_cast<std::size_t>(phi.numLocal());
-  if (cache_.size() != n) {
-    cache_.assign(n, FaceVelocity<D>());
-    cacheTime_.assign(n, 0);
-    cacheValid_.assign(n, false);
-  }
-  const Box<D> cells = grow(phi.validBox(l), ghostWidth() - 1);
-  const bool steady = !field_.timeDependent();
-  if (!cacheValid_[l] || cache_[l].cells() != cells || (!steady && cacheTime_[l] != t)) {
-    if (cache_[l].cells() != cells) cache_[l].define(cells);
-    fillFaceVelocity(cache_[l], field_, phi.domain(), t);
-    cacheTime_[l] = t;
-    cacheValid_[l] = true;
-  }
-  return cache_[l];
+  return cache_.get(phi, l, ghostWidth() - 1, t);
 }
 
 template <int D>
 Real ScalarAdvection<D>::stableDt(const LevelData<D>& phi, Real t, Real cfl) const {
-  const ProblemDomain<D>& dom = phi.domain();
   Real rateMax = 0;
   FaceVelocity<D> fv;
   for (int l = 0; l < phi.numLocal(); ++l) {
-    const Box<D>& vb = phi.validBox(l);
-    fv.define(vb);
-    fillFaceVelocity(fv, field_, dom, t);
-    const auto u = fv.views();
-    forEachCell(vb, [&](int i, int j, int k) {
-      Real rate = 0;
-      for (int d = 0; d < D; ++d) {
-        const int s[3] = {d == 0, d == 1, d == 2};
-        const Real r = std::max(std::fabs(u[d](i, j, k)), std::fabs(u[d](i + s[0], j + s[1], k + s[2]))) / dom.dx(d);
-        rate = opt_.scheme == Scheme::CTU ? std::max(rate, r) : rate + r;
-      }
-      rateMax = std::max(rateMax, rate);
-    });
+    fv.define(phi.validBox(l));
+    fillFaceVelocity(fv, field_, phi.domain(), t);
+    rateMax = std::max(rateMax, maxFaceRate<D>(fv, phi.validBox(l), phi.domain().dx(), opt_.scheme != Scheme::CTU));
   }
   const Real dtLocal = rateMax > 0 ? cfl * stabilityLimit(opt_.scheme, D) / rateMax : std::numeric_limits<Real>::max();
   return mpi::allMin(dtLocal);

@@ -1,0 +1,75 @@
+#pragma once
+/// \file FaceVelocityCache.hpp
+/// \brief FaceVelocityCache<D>: the face velocities of every local box of a level, filled
+/// from a prescribed field and kept while the field is steady.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "advection/FaceVelocityImpl.hpp"
+#include "grid/LevelData.hpp"
+
+namespace cesf::advection {
+
+/// Per local box, the FaceVelocity of the valid box grown by `grow` cells at time t.
+/// A steady field is filled once; a time-dependent one again whenever t changes. The
+/// prescribed-velocity schemes (scalar advection, volume-of-fluid advection) share it.
+template <int D>
+class FaceVelocityCache {
+ public:
+  /// Keeps a reference to `field`, which must outlive the cache.
+  explicit FaceVelocityCache(const VelocityField& field) : field_(field) {}
+
+  /// The face velocities of local box l of `level` (cells: valid box grown by `grow`)
+  /// at time t.
+  const FaceVelocity<D>& get(const LevelData<D>& level, int l, int grow, Real t) {
+    const std::size_t n = static_cast<std::size_t>(level.numLocal());
+    if (cache_.size() != n) {
+      cache_.assign(n, FaceVelocity<D>());
+      time_.assign(n, 0);
+      valid_.assign(n, false);
+    }
+    const Box<D> cells = cesf::grow(level.validBox(l), grow);
+    if (!valid_[l] || cache_[l].cells() != cells || (field_.timeDependent() && time_[l] != t)) {
+      if (cache_[l].cells() != cells) cache_[l].define(cells);
+      fillFaceVelocity(cache_[l], field_, level.domain(), t);
+      time_[l] = t;
+      valid_[l] = true;
+    }
+    return cache_[l];
+  }
+
+  /// The field the velocities come from.
+  const VelocityField& field() const { return field_; }
+
+ private:
+  const VelocityField& field_;
+  std::vector<FaceVelocity<D>> cache_;
+  std::vector<Real> time_;
+  std::vector<bool> valid_;
+};
+
+/// The largest face-velocity rate over the cells of `region` (inside fv.cells()):
+/// max over cells of the sum (sumOverDirections) or the maximum over d of
+/// max(|u_lo|, |u_hi|) / dx_d over the cell's two d-faces. The stable step of a scheme
+/// whose CFL measure this is, at Courant number 1, is 1 / rate.
+template <int D>
+Real maxFaceRate(const FaceVelocity<D>& fv, const Box<D>& region, const std::array<Real, D>& dx,
+                 bool sumOverDirections) {
+  const auto u = fv.views();
+  Real rateMax = 0;
+  forEachCell(region, [&](int i, int j, int k) {
+    Real rate = 0;
+    for (int d = 0; d < D; ++d) {
+      const int s[3] = {d == 0, d == 1, d == 2};
+      const Real r = std::max(std::fabs(u[d](i, j, k)), std::fabs(u[d](i + s[0], j + s[1], k + s[2]))) / dx[d];
+      rate = sumOverDirections ? rate + r : std::max(rate, r);
+    }
+    rateMax = std::max(rateMax, rate);
+  });
+  return rateMax;
+}
+
+}  // namespace cesf::advection
