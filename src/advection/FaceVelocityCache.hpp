@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "advection/FaceVelocityImpl.hpp"
@@ -70,6 +71,28 @@ Real maxFaceRate(const FaceVelocity<D>& fv, const Box<D>& region, const std::arr
     rateMax = std::max(rateMax, rate);
   });
   return rateMax;
+}
+
+/// The stable step at Courant number 1 of a scheme whose global rate (1/time, already
+/// reduced over ranks) at time τ is `rateAt(τ)`. For a steady field 1 / rateAt(t). For a
+/// time-dependent one the step must also be stable for the velocities it will use (at
+/// t + dt/2, and up to t + dt): starting from dt = 1 / rate(t), the rate is taken as the
+/// largest of rate(t), rate(t + dt/2) and rate(t + dt), and dt recomputed, three times.
+/// Without this a field passing through zero (the reversed vortex at T/2) gives a huge
+/// step taken with much larger velocities. Returns the largest finite Real for a zero rate.
+template <class RateAt>
+Real lookAheadStableDt(RateAt&& rateAt, Real t, bool timeDependent) {
+  const Real big = std::numeric_limits<Real>::max();
+  Real rate = rateAt(t);
+  if (timeDependent) {
+    const Real r0 = rate;
+    for (int it = 0; it < 3; ++it) {
+      if (!(rate > 0)) break;
+      const Real dt = 1 / rate;
+      rate = std::max({r0, rateAt(t + Real(0.5) * dt), rateAt(t + dt)});
+    }
+  }
+  return rate > 0 ? 1 / rate : big;
 }
 
 }  // namespace cesf::advection

@@ -24,15 +24,19 @@ const FaceVelocity<D>& ScalarAdvection<D>::faceVelocity(const LevelData<D>& phi,
 
 template <int D>
 Real ScalarAdvection<D>::stableDt(const LevelData<D>& phi, Real t, Real cfl) const {
-  Real rateMax = 0;
   FaceVelocity<D> fv;
-  for (int l = 0; l < phi.numLocal(); ++l) {
-    fv.define(phi.validBox(l));
-    fillFaceVelocity(fv, field_, phi.domain(), t);
-    rateMax = std::max(rateMax, maxFaceRate<D>(fv, phi.validBox(l), phi.domain().dx(), opt_.scheme != Scheme::CTU));
-  }
-  const Real dtLocal = rateMax > 0 ? cfl * stabilityLimit(opt_.scheme, D) / rateMax : std::numeric_limits<Real>::max();
-  return mpi::allMin(dtLocal);
+  auto rateAt = [&](Real tau) {
+    Real rate = 0;
+    for (int l = 0; l < phi.numLocal(); ++l) {
+      fv.define(phi.validBox(l));
+      fillFaceVelocity(fv, field_, phi.domain(), tau);
+      rate = std::max(rate, maxFaceRate<D>(fv, phi.validBox(l), phi.domain().dx(), opt_.scheme != Scheme::CTU));
+    }
+    return mpi::allMax(rate);
+  };
+  const Real dt1 = lookAheadStableDt(rateAt, t, field_.timeDependent());
+  return dt1 < std::numeric_limits<Real>::max() ? cfl * stabilityLimit(opt_.scheme, D) * dt1
+                                                 : std::numeric_limits<Real>::max();
 }
 
 template <int D>

@@ -1,0 +1,96 @@
+#pragma once
+/// \file VofAdvection.hpp
+/// \brief VofAdvection<D>: the volume fractions of N phases carried by a face velocity
+/// field (paper §3.2): ELVIRA planes at tⁿ, unsplit flux volumes (eqs. 28–40), the
+/// conservative update (eq. 24), the normalization by the moduli (eqs. 25–26) and the
+/// flooring (eq. 27).
+
+#include <vector>
+
+#include "advection/FaceVelocityCache.hpp"
+#include "advection/VelocityField.hpp"
+#include "grid/LevelData.hpp"
+#include "grid/PhysBC.hpp"
+#include "interface/Elvira.hpp"
+#include "interface/VofFlux.hpp"
+
+namespace cesf::interface {
+
+/// Choices of the volume-of-fluid advection.
+struct VofOptions {
+  /// ε of eq. 27: fractions at or below ε become 0, at or above 1 − ε become 1. The
+  /// paper uses 1e-7. 0 switches flooring off (fractions are then only clipped at
+  /// round-off by nothing: see VofStepStats for what escapes [0, 1]).
+  Real floor = 1e-7;
+};
+
+/// What one step did, over the whole level (global reductions).
+struct VofStepStats {
+  Real minBeforeFloor = 0;     ///< min over cells and phases of Λ̃ (eq. 24–26), before eq. 27
+  Real maxExcessBeforeFloor = 0;  ///< max over cells and phases of Λ̃ − 1, before eq. 27
+  Real flooredVolume = 0;      ///< Σ |Λ after eq. 27 − Λ before| V over cells and phases
+  long mixedCells = 0;         ///< cells with a plane (any reconstructed phase) at tⁿ
+};
+
+/// Advances the phase fractions Λ^α (the N components of a LevelData) by one step of
+/// eq. 23a with a prescribed velocity field (face averages from
+/// advection::VelocityField, circumventing eq. 28 as the paper's Fig. 5 test does).
+///
+/// With N = 2 only phase 0 is reconstructed and carried; phase 1 is 1 − Λ⁰ at every
+/// stage (the paper's remark after eq. 40: 𝒱¹ = 𝒱^tot − 𝒱⁰). With N > 2 every phase has
+/// its own ELVIRA planes, and eq. 26 restores Σ_α Λ^α = 1 with the moduli M^α
+/// (equal moduli unless `moduli` is given).
+///
+/// Results depend on each cell's neighbourhood only, not on the box layout or the
+/// number of ranks (the fluxes of a face are computed identically by both boxes).
+template <int D>
+class VofAdvection {
+ public:
+  /// Keeps references to `field` and `bc` (scalar parities), which must outlive it.
+  VofAdvection(const advection::VelocityField& field, const PhysBC<D>& bc, VofOptions opt = {});
+
+  /// Ghost cells the fractions need: the ELVIRA stencil radius plus one (the flux
+  /// pieces of a face reach the neighbours of its upwind cell).
+  static constexpr int ghostWidth() { return kElviraRadius<D> + 1; }
+
+  /// The stable step at Courant number 1: the pieces of a face stay in the cells next
+  /// to its upwind cell when max_d |u_d| Δt/Δx_d ≤ 1 (the CTU measure), over the cells
+  /// within two cells of an interface (a cell whose 5^D neighbourhood is not of one
+  /// phase). Elsewhere a uniform state is carried exactly at any Courant number (every
+  /// piece then holds that state), so a rotation's fast far field does not limit the
+  /// step. For a time-dependent field the rate is looked ahead over the step
+  /// (advection::lookAheadStableDt). Global (exchanges ghosts: collective); the largest
+  /// finite Real when there is no interface or the velocity vanishes there.
+  Real stableDt(LevelData<D>& frac, Real t);
+
+  /// One step from t to t + dt with the face velocities at t + dt/2. `moduli` (N
+  /// components, cell-centred, on the same layout) are the M^α of eqs. 23b and 26; null
+  /// means equal moduli.
+  VofStepStats advance(LevelData<D>& frac, Real t, Real dt, const LevelData<D>* moduli = nullptr);
+
+  /// The ELVIRA planes of the reconstructed phases of the current fractions, for every
+  /// valid cell of local box l: one FArray per reconstructed phase (D + 1 components,
+  /// n and α in the cell's local coordinates; n = 0 where the cell is not mixed), and the
+  /// phase component each describes. Fills ghosts first (collective: call for every l
+  /// on every rank through planesOfLevel).
+  struct Planes {
+    std::vector<FArray<D>> planes;  ///< per reconstructed phase
+    std::vector<int> comp;          ///< the fraction component of each
+  };
+  /// The planes of every local box (exchanges ghosts: collective).
+  std::vector<Planes> planesOfLevel(LevelData<D>& frac) const;
+
+  const VofOptions& options() const { return opt_; }
+
+ private:
+  /// The reconstructed components for N phases: {0} for N = 2, all otherwise.
+  static std::vector<int> reconstructed(int nPhases);
+  void reconstructBox(const LevelData<D>& frac, int l, const Box<D>& region, Planes& p) const;
+
+  const PhysBC<D>& bc_;
+  VofOptions opt_;
+  advection::FaceVelocityCache<D> velocity_;
+  FArray<D> active_;  ///< scratch: markActiveCells of the current box
+};
+
+}  // namespace cesf::interface

@@ -1,0 +1,186 @@
+#pragma once
+/// \file VofAdvectionImpl.hpp
+/// \brief Definitions of VofAdvection<D> (paper §3.2, eqs. 23–40).
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/Error.hpp"
+#include "interface/VofAdvection.hpp"
+#include "interface/VofFluxImpl.hpp"
+#include "parallel/Mpi.hpp"
+
+namespace cesf::interface {
+
+template <int D>
+VofAdvection<D>::VofAdvection(const advection::VelocityField& field, const PhysBC<D>& bc, VofOptions opt)
+    : bc_(bc), opt_(opt), velocity_(field) {
+  if (!(opt_.floor >= 0 && opt_.floor < 0.5))
+    throw InputError("vof floor epsilon must be in [0, 0.5), got " + std::to_string(opt_.floor));
+}
+
+template <int D>
+std::vector<int> VofAdvection<D>::reconstructed(int nPhases) {
+  std::vector<int> c;
+  if (nPhases == 2) return {0};
+  for (int a = 0; a < nPhases; ++a) c.push_back(a);
+  return c;
+}
+
+template <int D>
+Real VofAdvection<D>::stableDt(LevelData<D>& frac, Real t) {
+  frac.exchange();
+  bc_.fill(frac);
+  const int r = 2;
+  CESF_REQUIRE(frac.ghost().min() >= r, "VofAdvection::stableDt: the fractions have too few ghost cells");
+  // Step 1. The cells within r cells of an interface, per local box.
+  std::vector<FArray<D>> near(static_cast<std::size_t>(frac.numLocal()));
+  for (int l = 0; l < frac.numLocal(); ++l) markActiveCells<D>(frac[l].view(), frac.nComp(), frac.validBox(l), r, near[l]);
+  // Step 2. Their CTU rate at time τ, max over d of max(|u_lo|, |u_hi|)/dx_d; looked
+  // ahead over the step for a time-dependent field.
+  auto rateAt = [&](Real tau) {
+    Real rate = 0;
+    for (int l = 0; l < frac.numLocal(); ++l) {
+      const auto u = velocity_.get(frac, l, 1, tau).views();
+      const ConstView act = near[l].view();
+      const std::array<Real, D>& dx = frac.domain().dx();
+      forEachCell(frac.validBox(l), [&](int i, int j, int k) {
+        if (act(i, j, k) == 0) return;
+        for (int d = 0; d < D; ++d) {
+          int c1[3] = {i, j, k};
+          ++c1[d];
+          rate = std::max(rate, std::max(std::fabs(u[d](i, j, k)), std::fabs(u[d](c1[0], c1[1], c1[2]))) / dx[d]);
+        }
+      });
+    }
+    return mpi::allMax(rate);
+  };
+  return advection::lookAheadStableDt(rateAt, t, velocity_.field().timeDependent());
+}
+
+template <int D>
+void VofAdvection<D>::reconstructBox(const LevelData<D>& frac, int l, const Box<D>& region, Planes& p) const {
+  p.comp = reconstructed(frac.nComp());
+  p.planes.resize(p.comp.size());
+  for (std::size_t q = 0; q < p.comp.size(); ++q) {
+    if (p.planes[q].box() != region || p.planes[q].nComp() != D + 1) p.planes[q].define(region, D + 1);
+    reconstructInterfaces<D>(frac[l], p.comp[q], region, frac.domain().dx(), p.planes[q]);
+  }
+}
+
+template <int D>
+std::vector<typename VofAdvection<D>::Planes> VofAdvection<D>::planesOfLevel(LevelData<D>& frac) const {
+  frac.exchange();
+  bc_.fill(frac);
+  std::vector<Planes> out(static_cast<std::size_t>(frac.numLocal()));
+  for (int l = 0; l < frac.numLocal(); ++l) reconstructBox(frac, l, frac.validBox(l), out[l]);
+  return out;
+}
+
+template <int D>
+VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real t, Real dt, const LevelData<D>* moduli) {
+  CESF_REQUIRE(frac.ghost().min() >= ghostWidth(), "VofAdvection::advance: the fractions have too few ghost cells");
+  CESF_REQUIRE(frac.nComp() >= 2, "VofAdvection::advance: needs at least two phases");
+  const int nPh = frac.nComp();
+  const Real vol = frac.domain().cellVolume();
+  const Real eps = opt_.floor;
+  // Step 1. Ghost cells: neighbours, periodic images, physical boundaries.
+  frac.exchange();
+  bc_.fill(frac);
+  Real minL = std::numeric_limits<Real>::max(), maxL = -std::numeric_limits<Real>::max();
+  std::vector<int> boxIds;
+  std::vector<std::vector<Real>> flooredByBox;
+  long mixed = 0;
+  Planes planes;
+  std::array<FArray<D>, D> flux;
+  std::vector<Real> lt(nPh), lm(nPh);
+  for (int l = 0; l < frac.numLocal(); ++l) {
+    const Box<D>& vb = frac.validBox(l);
+    // Step 2. The cells that can change (markActiveCells), and the tⁿ planes (§3.1) of
+    // the valid cells and their neighbours.
+    markActiveCells<D>(frac[l].view(), nPh, vb, 2, active_);
+    reconstructBox(frac, l, grow(vb, 1), planes);
+    forEachCell(vb, [&](int i, int j, int k) {
+      bool m = false;
+      for (const auto& p : planes.planes)
+        for (int e = 0; e < D; ++e) m = m || p(IntVect<D>::fromIJK(i, j, k), e) != 0;
+      mixed += m;
+    });
+    // Step 3. The flux volumes of every face of the valid cells (eqs. 28–40), with the
+    // face velocities at the half step.
+    VofFluxInput<D> in;
+    in.u = velocity_.get(frac, l, 1, t + Real(0.5) * dt).views();
+    in.frac = frac[l].view();
+    for (const auto& p : planes.planes) in.planes.push_back(p.view());
+    in.planeComp = planes.comp;
+    in.h = frac.domain().dx();
+    in.dt = dt;
+    in.active = &active_;
+    const int nq = static_cast<int>(planes.comp.size());
+    for (int d = 0; d < D; ++d) {
+      const Box<D> faces = surroundingNodes(vb, d);
+      if (flux[d].box() != faces || flux[d].nComp() != nq + 1) flux[d].define(faces, nq + 1);
+      vofFaceFluxes<D>(d, faces, in, flux[d]);
+    }
+    // Step 4. The update of every valid cell: eq. 24, eq. 26 (eq. 25 is its 1 − ΣΛ̃),
+    // eq. 27.
+    const View L = frac[l].view();
+    std::array<ConstView, D> F;
+    for (int d = 0; d < D; ++d) F[d] = flux[d].view();
+    Real floored = 0;
+    const ConstView M = moduli ? ConstView((*moduli)[l].view()) : ConstView();
+    const ConstView act = active_.view();
+    forEachCell(vb, [&](int i, int j, int k) {
+      if (act(i, j, k) == 0) return;  // carried exactly: Λ unchanged
+      const int c[3] = {i, j, k};
+      auto net = [&](int comp) {  // Σ_d (𝒱(lo face) − 𝒱(hi face)) of flux component comp
+        Real s = 0;
+        for (int d = 0; d < D; ++d) {
+          const int h[3] = {c[0] + (d == 0), c[1] + (d == 1), c[2] + (d == 2)};
+          s += F[d](i, j, k, comp) - F[d](h[0], h[1], h[2], comp);
+        }
+        return s;
+      };
+      const Real den = vol + net(nq);  // eq. 24, denominator
+      if (nPh == 2) {
+        const Real l0 = (vol * L(i, j, k, 0) + net(0)) / den;  // eq. 24
+        lt[0] = l0;
+        lt[1] = 1 - l0;  // eq. 24 for phase 1 with 𝒱¹ = 𝒱^tot − 𝒱⁰; Σ = 1, eq. 26 is the identity
+      } else {
+        Real sum = 0, inv = 0;
+        for (int a = 0; a < nPh; ++a) {
+          lt[a] = (vol * L(i, j, k, a) + net(a)) / den;  // eq. 24
+          sum += lt[a];
+          inv += lt[a] / (moduli ? M(i, j, k, a) : Real(1));
+        }
+        const Real mBar = inv > 0 ? 1 / inv : 0;  // eq. 23b
+        for (int a = 0; a < nPh; ++a)              // eq. 26
+          lt[a] += lt[a] * mBar / (moduli ? M(i, j, k, a) : Real(1)) * (1 - sum);
+      }
+      for (int a = 0; a < nPh; ++a) {
+        minL = std::min(minL, lt[a]);
+        maxL = std::max(maxL, lt[a] - 1);
+        Real v = lt[a];
+        if (v <= eps) v = 0;  // eq. 27
+        else if (v >= 1 - eps) v = 1;
+        lm[a] = v;
+      }
+      if (nPh == 2) lm[1] = 1 - lm[0];
+      for (int a = 0; a < nPh; ++a) {
+        floored += std::abs(lm[a] - lt[a]) * vol;
+        L(i, j, k, a) = lm[a];
+      }
+    });
+    boxIds.push_back(frac.globalIndex(l));
+    flooredByBox.push_back({floored});
+  }
+  VofStepStats s;
+  s.minBeforeFloor = mpi::allMin(minL);
+  s.maxExcessBeforeFloor = mpi::allMax(maxL);
+  s.flooredVolume = mpi::orderedSum(boxIds, flooredByBox, frac.layout().size(), 1)[0];
+  s.mixedCells = mpi::allSumInt(mixed);
+  return s;
+}
+
+}  // namespace cesf::interface

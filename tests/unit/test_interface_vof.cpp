@@ -1,0 +1,236 @@
+// The unsplit volume-of-fluid advection (paper §3.2, eqs. 24–40): exactness for a
+// plane carried by a uniform velocity, volume conservation for a divergence-free field,
+// boundedness, layout independence.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+
+#include "advection/VelocityField.hpp"
+#include "grid/BoxLayout.hpp"
+#include "grid/LevelData.hpp"
+#include "grid/PhysBC.hpp"
+#include "grid_test_helpers.hpp"
+#include "interface/PlaneCell.hpp"
+#include "interface/VofAdvection.hpp"
+
+using namespace cesf;
+using cesf::interface::RVec;
+
+namespace {
+
+template <int D>
+struct VofRun {
+  ProblemDomain<D> domain;
+  BoxLayout<D> layout;
+  PhysBC<D> bc;
+  LevelData<D> frac;
+
+  VofRun(int n, int maxBox, BCKind kind)
+      : domain(testing::makeDomain<D>(IntVect<D>::uniform(n), periodicFlags(kind))),
+        layout(domain, maxBox, 1),
+        bc(kinds(kind), std::vector<Parity>(2, Parity::scalar())),
+        frac(layout, 2, interface::VofAdvection<D>::ghostWidth()) {}
+
+  static std::array<bool, D> periodicFlags(BCKind k) {
+    std::array<bool, D> p{};
+    p.fill(k == BCKind::Periodic);
+    return p;
+  }
+  static std::array<std::array<BCKind, 2>, D> kinds(BCKind k) {
+    std::array<std::array<BCKind, 2>, D> a{};
+    for (auto& s : a) s = {k, k};
+    return a;
+  }
+
+  /// Phase 0 = the half-space n·x <= alpha (global coordinates), phase 1 the rest.
+  void fillPlane(const RVec<D>& n, Real alpha) {
+    for (int l = 0; l < frac.numLocal(); ++l) {
+      View v = frac[l].view();
+      forEachCell(frac.validBox(l), [&](int i, int j, int k) { v(i, j, k, 0) = planeFraction(n, alpha, i, j, k); });
+    }
+    complete();
+  }
+  Real planeFraction(const RVec<D>& n, Real alpha, int i, int j, int k) const {
+    const int c[3] = {i, j, k};
+    Real a = alpha;
+    for (int d = 0; d < D; ++d) a -= n[d] * domain.faceCoord(d, c[d]);
+    return interface::volumeFraction<D>(n, a, domain.dx());
+  }
+  void complete() {
+    for (int l = 0; l < frac.numLocal(); ++l) {
+      View v = frac[l].view();
+      forEachCell(frac.validBox(l), [&](int i, int j, int k) { v(i, j, k, 1) = 1 - v(i, j, k, 0); });
+    }
+  }
+  Real volume(int comp) const {
+    Real s = 0;
+    for (int l = 0; l < frac.numLocal(); ++l) {
+      ConstView v = frac[l].view();
+      forEachCell(frac.validBox(l), [&](int i, int j, int k) { s += v(i, j, k, comp); });
+    }
+    return s * domain.cellVolume();
+  }
+};
+
+advection::VelocitySpec uniform(Real u, Real v, Real w) {
+  advection::VelocitySpec s;
+  s.kind = "uniform";
+  s.value = {u, v, w};
+  return s;
+}
+
+// A plane carried by a uniform velocity: the flux pieces of every face are then exactly
+// the parts of the swept parallelepiped in each upwind cell, and every cell's plane is
+// the same plane, so each step is exact up to the reconstruction's round-off (ELVIRA
+// returns a plane to ~1e-13, the flux sums add ~1e-15 per piece): 1e-11 after the
+// steps below. The outflow boundary's ghost copies are not planar: a wrong plane
+// reaches the ELVIRA radius r further each step and the fluxes one cell more, so cells
+// within (r + 1) steps + r + 1 of the boundary are excluded.
+template <int D>
+void checkPlaneTranslation(const RVec<D>& n, Real alpha, const std::array<Real, 3>& vel) {
+  const int N = 32, r = interface::kElviraRadius<D>, steps = D == 3 ? 3 : 6;
+  VofRun<D> run(N, 16, BCKind::Outflow);
+  run.fillPlane(n, alpha);
+  const auto field = advection::makeVelocityField(uniform(vel[0], vel[1], vel[2]));
+  interface::VofAdvection<D> vof(*field, run.bc, {0.0});
+  const Real dt = 0.8 * vof.stableDt(run.frac, 0);
+  for (int s = 0; s < steps; ++s) vof.advance(run.frac, s * dt, dt);
+  Real shift = 0;
+  for (int d = 0; d < D; ++d) shift += n[d] * vel[d] * steps * dt;
+  Real worst = 0;
+  const int margin = (r + 1) * steps + r + 1;
+  for (int l = 0; l < run.frac.numLocal(); ++l) {
+    ConstView v = run.frac[l].view();
+    forEachCell(run.frac.validBox(l), [&](int i, int j, int k) {
+      const int c[3] = {i, j, k};
+      for (int d = 0; d < D; ++d)
+        if (c[d] < margin || c[d] >= N - margin) return;
+      worst = std::max(worst, std::abs(v(i, j, k, 0) - run.planeFraction(n, alpha + shift, i, j, k)));
+      REQUIRE(v(i, j, k, 0) + v(i, j, k, 1) == Approx(1.0).margin(1e-15));
+    });
+  }
+  INFO("largest fraction error " << worst);
+  CHECK(worst < 1e-11);
+}
+
+}  // namespace
+
+TEST_CASE("vof: a plane carried by a uniform velocity stays exact in 2D", "[interface][vof]") {
+  const Real th = 0.37;
+  checkPlaneTranslation<2>({std::cos(th), std::sin(th)}, 0.45, {0.6, 0.35, 0});
+  checkPlaneTranslation<2>({std::cos(2.1), std::sin(2.1)}, 0.1, {-0.5, 0.7, 0});  // mixed signs
+  checkPlaneTranslation<2>({1.0, 0.0}, 0.43, {0.3, -0.8, 0});                     // axis-aligned plane
+}
+
+TEST_CASE("vof: a plane carried by a uniform velocity stays exact in 3D", "[interface][vof]") {
+  const RVec<3> n = {0.48, 0.6, 0.64};
+  checkPlaneTranslation<3>(n, 0.9, {0.5, 0.3, 0.2});
+  checkPlaneTranslation<3>({-0.3, 0.8, 0.52}, 0.2, {-0.4, 0.25, -0.6});  // mixed signs
+}
+
+TEST_CASE("vof: a plane in 1D is carried exactly", "[interface][vof]") {
+  checkPlaneTranslation<1>({1.0}, 0.3, {0.7, 0, 0});
+  checkPlaneTranslation<1>({-1.0}, -0.6, {-0.4, 0, 0});
+}
+
+
+namespace {
+
+advection::VelocitySpec rotation(const std::array<Real, 3>& centre, const std::array<Real, 3>& omega) {
+  advection::VelocitySpec s;
+  s.kind = "rotation";
+  s.center = centre;
+  s.omega = omega;
+  return s;
+}
+
+/// Phase 0 = the ball of radius r about c (sampled fractions, exact enough for
+/// conservation tests: they test the update, not the initial data).
+template <int D>
+void fillBall(VofRun<D>& run, const std::array<Real, 3>& c, Real r) {
+  const Real h = run.domain.dx(0);
+  const int m = 8;  // m^D samples per cell
+  for (int l = 0; l < run.frac.numLocal(); ++l) {
+    View v = run.frac[l].view();
+    forEachCell(run.frac.validBox(l), [&](int i, int j, int k) {
+      const int idx[3] = {i, j, k};
+      int in = 0, total = 0;
+      const int mk = D == 3 ? m : 1, mj = D >= 2 ? m : 1;
+      for (int a = 0; a < m; ++a)
+        for (int b = 0; b < mj; ++b)
+          for (int e = 0; e < mk; ++e) {
+            const int s[3] = {a, b, e};
+            Real d2 = 0;
+            for (int d = 0; d < D; ++d) {
+              const Real x = (idx[d] + (s[d] + 0.5) / m) * h - c[d];
+              d2 += x * x;
+            }
+            in += d2 <= r * r;
+            ++total;
+          }
+      v(i, j, k, 0) = Real(in) / total;
+    });
+  }
+  run.complete();
+}
+
+}  // namespace
+
+TEST_CASE("vof: a rotation conserves each phase's volume to round-off", "[interface][vof]") {
+  // The face averages of a rotation are discretely divergence-free (to round-off), and
+  // the total flux of a face is then exactly u Δt A (VofFlux.hpp): the denominators of
+  // eq. 24 equal V and the phase fluxes telescope. Without flooring (ε = 0) the phase
+  // volume changes by round-off only: ~1e-16 per flux, summed over ~1e4 interface
+  // faces and the steps, bounded here by 1e-12 relative.
+  SECTION("2D") {
+    VofRun<2> run(64, 16, BCKind::Outflow);
+    fillBall<2>(run, {0.5, 0.72, 0}, 0.15);
+    const Real v0 = run.volume(0);
+    const auto field = advection::makeVelocityField(rotation({0.5, 0.5, 0}, {0, 0, 2 * M_PI}));
+    interface::VofAdvection<2> vof(*field, run.bc, {0.0});
+    const Real dt = 0.8 * vof.stableDt(run.frac, 0);
+    Real minL = 1, maxE = -1;
+    for (int s = 0; s < 60; ++s) {
+      const auto st = vof.advance(run.frac, s * dt, dt);
+      minL = std::min(minL, st.minBeforeFloor);
+      maxE = std::max(maxE, st.maxExcessBeforeFloor);
+      REQUIRE(st.mixedCells > 0);
+    }
+    CHECK(std::abs(run.volume(0) - v0) <= 1e-12 * v0);
+    // Boundedness before flooring: the unsplit geometric fluxes are not monotone by
+    // construction, but the violations must stay tiny (measured ~1e-12 here).
+    INFO("min " << minL << " max excess " << maxE);
+    CHECK(minL > -1e-6);
+    CHECK(maxE < 1e-6);
+  }
+  SECTION("3D") {
+    VofRun<3> run(24, 12, BCKind::Outflow);
+    fillBall<3>(run, {0.5, 0.68, 0.55}, 0.2);
+    const Real v0 = run.volume(0);
+    const auto field = advection::makeVelocityField(rotation({0.5, 0.5, 0.5}, {1.0, 2.0, 3.0}));
+    interface::VofAdvection<3> vof(*field, run.bc, {0.0});
+    const Real dt = 0.8 * vof.stableDt(run.frac, 0);
+    for (int s = 0; s < 15; ++s) vof.advance(run.frac, s * dt, dt);
+    CHECK(std::abs(run.volume(0) - v0) <= 1e-12 * v0);
+  }
+}
+
+TEST_CASE("vof: the result does not depend on the box size", "[interface][vof]") {
+  auto runWith = [](int maxBox) {
+    VofRun<3> run(24, maxBox, BCKind::Periodic);
+    fillBall<3>(run, {0.5, 0.6, 0.45}, 0.22);
+    const auto field = advection::makeVelocityField(rotation({0.5, 0.5, 0.5}, {0.3, -1.0, 2.0}));
+    interface::VofAdvection<3> vof(*field, run.bc);
+    const Real dt = 0.7 * vof.stableDt(run.frac, 0);
+    for (int s = 0; s < 5; ++s) vof.advance(run.frac, s * dt, dt);
+    std::vector<Real> out(24 * 24 * 24);
+    for (int l = 0; l < run.frac.numLocal(); ++l) {
+      ConstView v = run.frac[l].view();
+      forEachCell(run.frac.validBox(l), [&](int i, int j, int k) { out[i + 24 * (j + 24 * k)] = v(i, j, k, 0); });
+    }
+    return out;
+  };
+  const auto a = runWith(24), b = runWith(8);
+  CHECK(a == b);  // bitwise
+}
