@@ -127,7 +127,7 @@ void fillFluidInit(LevelData<D>& U, const io::Deck& deck, const materials::Fluid
           lo[d] = dom.xlo(d) + idx[d] * dom.dx(d);
           hi[d] = lo[d] + dom.dx(d);
         }
-        const Real f = shape->cellFraction(lo, hi, D);
+        const Real f = shape->exactFraction(lo, hi, D);
         if (f <= 0) return;
         for (int n = 0; n < kNumCons; ++n) u(i, j, k, n) = (1 - f) * u(i, j, k, n) + f * Ur[n];
       });

@@ -66,7 +66,7 @@ void fillInitialScalars(LevelData<D>& phi, const io::Deck& deck) {
       }
       for (std::size_t s = 0; s < ns; ++s) v(i, j, k, static_cast<int>(s)) = cellAverage<D>(prof[s], lo, h);
       for (const auto& reg : regions) {
-        const Real f = reg.shape->cellFraction(lo, hi, D);
+        const Real f = reg.shape->exactFraction(lo, hi, D);
         if (f > 0) v(i, j, k, reg.comp) = (1 - f) * v(i, j, k, reg.comp) + f * reg.value;
       }
     });

@@ -1,5 +1,7 @@
 /// \file Shape.cpp
-/// \brief Shape primitives, CSG, cell fractions and construction from deck tables.
+/// \brief Shape primitives, CSG, their exact descriptions (ShapeProgram), sampled cell
+/// fractions and construction from deck tables. The exact fractions are in
+/// ShapeFraction.cpp.
 
 #include "setup/Shape.hpp"
 
@@ -11,6 +13,7 @@
 
 #include "core/Error.hpp"
 #include "io/Deck.hpp"
+#include "setup/ShapeProgram.hpp"
 
 namespace cesf::setup {
 
@@ -21,10 +24,72 @@ double norm(const Point& a) { return std::sqrt(dot(a, a)); }
 
 /// Half-extent used for the unused directions of 1D/2D boxes: unbounded in practice.
 constexpr double kUnbounded = 1e300;
+/// Box faces at or beyond this coordinate are left out of the exact description.
+constexpr double kUnboundedFace = 1e299;
 
 }  // namespace
 
+// --- ShapeProgram ------------------------------------------------------------------
+
+namespace detail {
+
+ShapeProgram ShapeProgram::plane(const Point& n, double d) {
+  const double len = norm(n);
+  CESF_REQUIRE(len > 0.0, "ShapeProgram: a plane needs a non-zero normal");
+  ShapeProgram p;
+  p.planes.push_back({{n[0] / len, n[1] / len, n[2] / len}, d / len});
+  p.nodes.push_back({ProgramNode::Kind::Plane, 0, 0});
+  return p;
+}
+
+ShapeProgram ShapeProgram::round(const ProgramRound& r) {
+  ShapeProgram p;
+  p.rounds.push_back(r);
+  p.nodes.push_back({ProgramNode::Kind::Round, 0, 0});
+  return p;
+}
+
+ShapeProgram ShapeProgram::intersectionOfPlanes(const std::vector<ProgramPlane>& planes) {
+  std::vector<ShapeProgram> leaves;
+  for (const auto& q : planes) leaves.push_back(plane(q.n, q.d));
+  std::vector<const ShapeProgram*> ptr;
+  for (const auto& l : leaves) ptr.push_back(&l);
+  return combine(ProgramNode::Kind::Intersection, ptr);
+}
+
+ShapeProgram ShapeProgram::combine(ProgramNode::Kind op, const std::vector<const ShapeProgram*>& parts) {
+  ShapeProgram p;
+  std::vector<int> roots;
+  for (const ShapeProgram* q : parts) {
+    const int nodeBase = static_cast<int>(p.nodes.size()), kidBase = static_cast<int>(p.kids.size());
+    const int planeBase = static_cast<int>(p.planes.size()), roundBase = static_cast<int>(p.rounds.size());
+    for (ProgramNode n : q->nodes) {
+      if (n.kind == ProgramNode::Kind::Plane) n.index += planeBase;
+      else if (n.kind == ProgramNode::Kind::Round) n.index += roundBase;
+      else n.index += kidBase;
+      p.nodes.push_back(n);
+    }
+    for (int k : q->kids) p.kids.push_back(k + nodeBase);
+    p.planes.insert(p.planes.end(), q->planes.begin(), q->planes.end());
+    p.rounds.insert(p.rounds.end(), q->rounds.begin(), q->rounds.end());
+    roots.push_back(nodeBase + q->root());
+  }
+  const int first = static_cast<int>(p.kids.size());
+  p.kids.insert(p.kids.end(), roots.begin(), roots.end());
+  p.nodes.push_back({op, first, static_cast<int>(roots.size())});
+  return p;
+}
+
+}  // namespace detail
+
+// --- Shape ------------------------------------------------------------------------
+
 Shape::~Shape() = default;
+
+const detail::ShapeProgram& Shape::program() const {
+  CESF_REQUIRE(program_ != nullptr, "Shape: this shape has no exact description");
+  return *program_;
+}
 
 double Shape::cellFraction(const Point& lo, const Point& hi, int dim, int depth) const {
   CESF_REQUIRE(dim >= 1 && dim <= 3, "cellFraction: dim must be 1, 2 or 3");
@@ -61,6 +126,7 @@ HalfSpace::HalfSpace(const Point& normal, double offset) {
   CESF_REQUIRE(len > 0.0, "HalfSpace: the normal must be non-zero");
   for (int d = 0; d < 3; ++d) n_[d] = normal[d] / len;
   d_ = offset / len;
+  program_ = std::make_shared<detail::ShapeProgram>(detail::ShapeProgram::plane(normal, offset));
 }
 
 bool HalfSpace::inside(const Point& x) const { return dot(n_, x) <= d_; }
@@ -69,10 +135,17 @@ double HalfSpace::signedDistance(const Point& x) const { return dot(n_, x) - d_;
 // --- BoxShape ------------------------------------------------------------------
 
 BoxShape::BoxShape(const Point& lo, const Point& hi) {
+  std::vector<detail::ProgramPlane> faces;
   for (int d = 0; d < 3; ++d) {
     c_[d] = 0.5 * lo[d] + 0.5 * hi[d];
     h_[d] = 0.5 * hi[d] - 0.5 * lo[d];
+    Point e{0.0, 0.0, 0.0};
+    e[d] = 1.0;
+    if (std::fabs(hi[d]) < kUnboundedFace) faces.push_back({e, hi[d]});
+    e[d] = -1.0;
+    if (std::fabs(lo[d]) < kUnboundedFace) faces.push_back({e, -lo[d]});
   }
+  program_ = std::make_shared<detail::ShapeProgram>(detail::ShapeProgram::intersectionOfPlanes(faces));
 }
 
 bool BoxShape::inside(const Point& x) const {
@@ -91,10 +164,50 @@ double BoxShape::signedDistance(const Point& x) const {
   return std::sqrt(out2) + std::min(qmax, 0.0);
 }
 
+// --- ConvexPolyhedron ----------------------------------------------------------------
+
+ConvexPolyhedron::ConvexPolyhedron(const std::vector<Plane>& faces) {
+  CESF_REQUIRE(!faces.empty(), "ConvexPolyhedron: needs at least one face");
+  std::vector<detail::ProgramPlane> planes;
+  for (const Plane& f : faces) {
+    const double len = norm(f.normal);
+    CESF_REQUIRE(len > 0.0, "ConvexPolyhedron: a face normal must be non-zero");
+    f_.push_back({{f.normal[0] / len, f.normal[1] / len, f.normal[2] / len}, f.offset / len});
+    planes.push_back({f_.back().normal, f_.back().offset});
+  }
+  program_ = std::make_shared<detail::ShapeProgram>(detail::ShapeProgram::intersectionOfPlanes(planes));
+}
+
+bool ConvexPolyhedron::inside(const Point& x) const {
+  return std::all_of(f_.begin(), f_.end(), [&](const Plane& f) { return dot(f.normal, x) <= f.offset; });
+}
+
+double ConvexPolyhedron::signedDistance(const Point& x) const {
+  double r = -std::numeric_limits<double>::infinity();
+  for (const Plane& f : f_) r = std::max(r, dot(f.normal, x) - f.offset);
+  return r;
+}
+
+std::unique_ptr<ConvexPolyhedron> makeOrientedBox(const Point& centre, const std::array<Point, 3>& axes,
+                                                  const Point& half) {
+  std::vector<Plane> faces;
+  for (int i = 0; i < 3; ++i) {
+    const double len = norm(axes[i]);
+    CESF_REQUIRE(len > 0.0, "makeOrientedBox: an axis must be non-zero");
+    const Point a{axes[i][0] / len, axes[i][1] / len, axes[i][2] / len};
+    const double c = dot(a, centre);
+    faces.push_back({a, c + half[i]});
+    faces.push_back({{-a[0], -a[1], -a[2]}, -(c - half[i])});
+  }
+  return std::make_unique<ConvexPolyhedron>(faces);
+}
+
 // --- Sphere ----------------------------------------------------------------------
 
 Sphere::Sphere(const Point& center, double radius) : c_(center), r_(radius) {
   CESF_REQUIRE(radius > 0.0, "Sphere: the radius must be positive");
+  program_ = std::make_shared<detail::ShapeProgram>(
+      detail::ShapeProgram::round({false, center, {0.0, 0.0, 1.0}, radius}));
 }
 
 bool Sphere::inside(const Point& x) const {
@@ -115,6 +228,13 @@ Cylinder::Cylinder(const Point& base, const Point& axis, double radius, double l
   CESF_REQUIRE(len > 0.0, "Cylinder: the axis must be non-zero");
   CESF_REQUIRE(radius > 0.0 && length > 0.0, "Cylinder: radius and length must be positive");
   for (int d = 0; d < 3; ++d) a_[d] = axis[d] / len;
+  // The infinite cylinder cut by its end planes -a·x <= -a·b and a·x <= a·b + l.
+  const detail::ShapeProgram tube = detail::ShapeProgram::round({true, b_, a_, r_});
+  const double ab = dot(a_, b_);
+  const detail::ShapeProgram ends =
+      detail::ShapeProgram::intersectionOfPlanes({{{-a_[0], -a_[1], -a_[2]}, -ab}, {a_, ab + l_}});
+  program_ = std::make_shared<detail::ShapeProgram>(
+      detail::ShapeProgram::combine(detail::ProgramNode::Kind::Intersection, {&tube, &ends}));
 }
 
 bool Cylinder::inside(const Point& x) const {
@@ -142,6 +262,12 @@ double Cylinder::signedDistance(const Point& x) const {
 Csg::Csg(Op op, std::vector<std::unique_ptr<Shape>> parts) : op_(op), parts_(std::move(parts)) {
   CESF_REQUIRE(!parts_.empty(), "Csg: needs at least one shape");
   for (const auto& p : parts_) CESF_REQUIRE(p != nullptr, "Csg: null shape");
+  std::vector<const detail::ShapeProgram*> progs;
+  for (const auto& p : parts_) progs.push_back(&p->program());
+  const auto kind = op == Op::Union          ? detail::ProgramNode::Kind::Union
+                    : op == Op::Intersection ? detail::ProgramNode::Kind::Intersection
+                                             : detail::ProgramNode::Kind::Difference;
+  program_ = std::make_shared<detail::ShapeProgram>(detail::ShapeProgram::combine(kind, progs));
 }
 
 bool Csg::inside(const Point& x) const {
