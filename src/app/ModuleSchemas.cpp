@@ -1,6 +1,7 @@
 #include "app/ModuleSchemas.hpp"
 
 #include "fluid/FluidDeck.hpp"
+#include "interface/VofDeck.hpp"
 #include "io/Schema.hpp"
 #include "materials/MaterialsSchema.hpp"
 #include "setup/RiemannDeck.hpp"
@@ -13,6 +14,7 @@ void registerModuleSchemas() {
     materials::registerMaterialKeys(s);
     setup::registerRiemannKeys(s);
     fluid::registerFluidKeys(s);
+    interface::registerVofKeys(s);
     return true;
   }();
   (void)done;

@@ -51,6 +51,10 @@ std::string RunSummary::json() const {
                      jsonNumber(totals[i].drift()));
   }
   s += totals.empty() ? "},\n" : "\n  },\n";
+  s += "  \"metrics\": {";
+  for (std::size_t i = 0; i < metrics.size(); ++i)
+    s += fmt::format("{}\n    {}: {}", i ? "," : "", jsonString(metrics[i].first), jsonNumber(metrics[i].second));
+  s += metrics.empty() ? "},\n" : "\n  },\n";
   s += "  \"files\": [";
   for (std::size_t i = 0; i < files.size(); ++i) s += (i ? ", " : "") + jsonString(files[i]);
   s += "]\n}\n";
@@ -119,6 +123,13 @@ RunSummary runDeck(const io::Deck& deck, const RunOptions& opts) {
       case 1: return runFluid<1>(deck, opts);
       case 2: return runFluid<2>(deck, opts);
       case 3: return runFluid<3>(deck, opts);
+    }
+  }
+  if (physics == "vof") {
+    switch (deck.dim()) {
+      case 1: return runVof<1>(deck, opts);
+      case 2: return runVof<2>(deck, opts);
+      case 3: return runVof<3>(deck, opts);
     }
   }
   if (physics != "advection") throw InputError("run.physics = \"" + physics + "\" is not available in this build");

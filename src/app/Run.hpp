@@ -3,6 +3,7 @@
 /// \brief Running a validated deck: the output folder, the time loop, logs and summary.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/Deck.hpp"
@@ -35,6 +36,9 @@ struct RunSummary {
   int ranks = 1, dim = 0;
   std::vector<ConservedTotal> totals;
   std::vector<std::string> files;  ///< outputs written, relative to the run folder
+  /// Results of the integrator's own (e.g. the interface errors of a vof run), written
+  /// as "metrics" in summary.json in this order.
+  std::vector<std::pair<std::string, double>> metrics;
   double cellUpdatesPerSecond() const { return wallSeconds > 0 ? cellUpdates / wallSeconds : 0; }
   /// As JSON text.
   std::string json() const;
@@ -51,5 +55,10 @@ RunSummary runAdvection(const io::Deck& deck, const RunOptions& opts);
 /// The single-phase fluid run for dimension D (explicitly instantiated for 1, 2, 3).
 template <int D>
 RunSummary runFluid(const io::Deck& deck, const RunOptions& opts);
+
+/// The volume-of-fluid run (phases carried by a prescribed velocity, §3.2) for
+/// dimension D (explicitly instantiated for 1, 2, 3).
+template <int D>
+RunSummary runVof(const io::Deck& deck, const RunOptions& opts);
 
 }  // namespace cesf::app

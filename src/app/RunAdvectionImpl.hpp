@@ -63,7 +63,7 @@ RunSummary runAdvection(const io::Deck& deck, const RunOptions& opts) {
         tNow = t;
         checkFinite(phi, names, step, t);
       },
-      writeOutputs, [&] { return conservedTotals(phi); });
+      writeOutputs, [&] { return conservedTotals(phi); }, [] {});
   return sum;
 }
 

@@ -10,6 +10,7 @@
 #include "app/Progress.hpp"
 #include "app/Run.hpp"
 #include "app/RunSetup.hpp"
+#include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/LineOut.hpp"
 #include "io/Plotfile.hpp"
@@ -36,20 +37,24 @@ void writeStepOutputs(const OutputSchedule& out, const LevelData<D>& level, cons
 /// Runs from t = 0 to run.t_end (or run.max_steps) and fills `sum` (steps, times, cell
 /// updates, totals, summary.json):
 /// - `stableDt()` is the stable step at CFL number 1; the step is run.cfl times it,
-///   shortened to land on t_end;
+///   shortened to land on t_end; with run.steps the step is t_end / run.steps and a
+///   step above run.cfl times the stable one stops the run (RunError);
 /// - `advance(dt)` takes one step; `check(step, t)` stops the run with a RunError
 ///   diagnosis (the outputs already written stay intact);
 /// - `write(step, t, dt)` writes the outputs, at t = 0, when `out` says, and at the end;
 /// - `totals()` are the conserved totals (named `names`) compared at start and end.
-template <class StableDt, class Advance, class Check, class Write, class Totals>
+/// - `finish()` runs after the last step, before summary.json is written (module
+///   results go into `sum.metrics`).
+template <class StableDt, class Advance, class Check, class Write, class Totals, class Finish>
 void runTimeLoop(const io::Deck& deck, const RunOptions& opts, OutputSchedule& out, io::RunLog& log,
                  RunSummary& sum, const std::vector<std::string>& names, StableDt&& stableDt, Advance&& advance,
-                 Check&& check, Write&& write, Totals&& totals) {
+                 Check&& check, Write&& write, Totals&& totals, Finish&& finish) {
   using clock = std::chrono::steady_clock;
   const auto wallStart = clock::now();
   const std::vector<Real> initial = totals();
   const Real tEnd = deck.getReal("run.t_end"), cfl = deck.getReal("run.cfl");
   const long maxSteps = deck.getInt("run.max_steps");
+  const long fixedSteps = deck.has("run.steps") ? deck.getInt("run.steps") : 0;
   ProgressBar bar(opts.progress && mpi::isRoot());
   Real t = 0, dt = 0;
   long step = 0, lastOutput = 0;
@@ -57,7 +62,16 @@ void runTimeLoop(const io::Deck& deck, const RunOptions& opts, OutputSchedule& o
   while (t < tEnd * (1 - 1e-14) && step < maxSteps) {
     const auto t0 = clock::now();
     const Real dtStable1 = stableDt();  // the step at CFL number 1
-    dt = std::min(cfl * dtStable1, tEnd - t);
+    if (fixedSteps > 0) {
+      dt = step + 1 == fixedSteps ? tEnd - t : tEnd / static_cast<Real>(fixedSteps);
+      if (dt > cfl * dtStable1 * (1 + 1e-12))
+        throw RunError(fmt::format("run.steps = {}: step {} has dt = {:.6g}, above run.cfl = {} times the stable "
+                                   "step {:.6g}; take at least {} steps or raise run.cfl",
+                                   fixedSteps, step + 1, dt, cfl, dtStable1,
+                                   static_cast<long>(std::ceil(tEnd / (cfl * dtStable1)))));
+    } else {
+      dt = std::min(cfl * dtStable1, tEnd - t);
+    }
     advance(dt);
     t = (tEnd - t - dt <= 0) ? tEnd : t + dt;
     ++step;
@@ -78,6 +92,7 @@ void runTimeLoop(const io::Deck& deck, const RunOptions& opts, OutputSchedule& o
   sum.steps = step;
   sum.tFinal = t;
   sum.wallSeconds = std::chrono::duration<double>(clock::now() - wallStart).count();
+  finish();
   log.footer(fmt::format("done: {} steps to t = {:.6g} in {}, {:.3g} cell-updates/s", step, t,
                          formatDuration(sum.wallSeconds), sum.cellUpdatesPerSecond()));
   if (mpi::isRoot()) io::writeFileAtomic(out.path("summary.json"), sum.json());

@@ -112,6 +112,9 @@ void registerCoreKeys(Schema& s) {
   run.add(KeySpec::integer("max_steps", "stop after this many steps even before t_end (a safety net)")
               .byDefault(1000000)
               .in(NumRange::atLeast(1)));
+  run.add(KeySpec::integer("steps", "take exactly this many equal steps, dt = t_end / steps (fixed-step tests "
+                                     "such as the paper's 400-step rotation); each must respect run.cfl")
+              .in(NumRange::atLeast(1)));
   run.add(KeySpec::real("cfl", "Courant number [-]; the explicit schemes are stable up to 1")
               .byDefault(0.5)
               .in(NumRange::openClosed(0, 1)));
@@ -145,7 +148,8 @@ void registerCoreKeys(Schema& s) {
   }
 
   // [advection] ---------------------------------------------------------------
-  TableSpec& adv = s.addSection("advection", "Passive scalar advection (run.physics = \"advection\").");
+  TableSpec& adv = s.addSection("advection", "Prescribed-velocity transport: the passive scalars of run.physics = "
+                                             "\"advection\" and the phases of run.physics = \"vof\".");
   adv.add(KeySpec::string("scheme", "upwind: first-order donor cell; ctu: second-order corner transport upwind")
               .byDefault(std::string("ctu"))
               .oneOf({"upwind", "ctu"}));
@@ -305,10 +309,11 @@ void registerCoreKeys(Schema& s) {
                    }
                }
              }});
-  s.addRule({"advection-needs-velocity", "run.physics = \"advection\" needs [advection.velocity]",
+  s.addRule({"advection-needs-velocity", "run.physics = \"advection\" or \"vof\" needs [advection.velocity]",
              [](RuleContext& c) {
-               if (c.string("run.physics").value_or("") == "advection" && !c.node("advection.velocity"))
-                 c.error("advection", "run.physics = \"advection\" needs an [advection.velocity] table");
+               const std::string ph = c.string("run.physics").value_or("");
+               if ((ph == "advection" || ph == "vof") && !c.node("advection.velocity"))
+                 c.error("advection", "run.physics = \"" + ph + "\" needs an [advection.velocity] table");
              }});
   s.addRule({"advection-needs-scalar", "run.physics = \"advection\" needs at least one [[scalar]]",
              [](RuleContext& c) {

@@ -75,6 +75,8 @@ struct NumRange {
 
   /// [a, b].
   static NumRange closed(double a, double b) { return {a, b, false, false}; }
+  /// [a, b).
+  static NumRange closedOpen(double a, double b) { return {a, b, false, true}; }
   /// (a, b].
   static NumRange openClosed(double a, double b) { return {a, b, true, false}; }
   /// x >= a.
