@@ -73,9 +73,15 @@ def evaluate(problem, set_name, run_jobs, exact_jobs):
                 raise ValueError(f"{problem.name} N={n}: reference shape {ref.shape} != run shape {u.shape}")
             errors[f] = F.error_norms(u - ref, weight, pf.cell_volume())
         s = job.summary
+        metrics = {}
+        for m in problem.metrics:
+            v = s.get("metrics", {}).get(m)
+            if v is None:
+                raise KeyError(f"summary.json of {job.label()} has no metric '{m}'")
+            metrics[m] = float(v)
         res.rows.append({"n": n, "cells": job.cells, "h": float(pf.dx[0]), "steps": s.get("steps"),
                          "wall": s.get("wall_seconds", math.nan), "rate": s.get("cell_updates_per_second", math.nan),
-                         "cached": job.cached, "errors": errors})
+                         "cached": job.cached, "errors": errors, "metrics": metrics})
         res.profiles.append((f"N={n}", pf.centres(0), {f: _row_profile(pf, f) for f in problem.fields}))
         if problem.reference == "oracle" and n == compared[-1]:
             cols = F.read_exact_cells(os.path.join(exact_jobs[n].dir, "exact-cells.csv"))
@@ -88,8 +94,14 @@ def evaluate(problem, set_name, run_jobs, exact_jobs):
         for norm in NORMS:
             e = [r["errors"][f][norm] for r in res.rows]
             res.orders[(f, norm)] = {"pairs": F.pairwise_orders(h, e), "ls": F.least_squares_order(h, e)}
+    for m in problem.metrics:
+        e = [abs(r["metrics"][m]) for r in res.rows]
+        res.orders[("metric", m)] = {"pairs": F.pairwise_orders(h, e), "ls": F.least_squares_order(h, e)}
     for a in problem.accept:
         if set_name not in a.sets:
+            continue
+        if a.metric is not None:
+            _metric_checks(res, a)
             continue
         o = res.orders[(a.field, a.norm)]
         if a.min_order is not None:
@@ -105,3 +117,24 @@ def evaluate(problem, set_name, run_jobs, exact_jobs):
                                "criterion": f"error at N={res.rows[-1]['n']} ≤ {a.max_error:.3g}",
                                "observed": f"{err:.3e}", "ok": ok, "reason": a.reason})
     return res
+
+
+def _metric_checks(res, a):
+    """The acceptance rows of a summary.json metric: its order (of |value|), its value
+    at the finest compared resolution, and |value| at every resolution."""
+    o = res.orders[("metric", a.metric)]
+    if a.min_order is not None:
+        order = o["ls"] if a.fit == "least-squares" else o["pairs"][-1]
+        label = "least-squares order" if a.fit == "least-squares" else f"order {res.rows[-2]['n']}→{res.rows[-1]['n']}"
+        res.checks.append({"field": a.metric, "norm": "metric", "criterion": f"{label} ≥ {a.min_order:g}",
+                           "observed": f"{order:.3f}", "ok": math.isfinite(order) and order >= a.min_order,
+                           "reason": a.reason})
+    if a.max_error is not None:
+        v = abs(res.rows[-1]["metrics"][a.metric])
+        res.checks.append({"field": a.metric, "norm": "metric",
+                           "criterion": f"|value| at N={res.rows[-1]['n']} ≤ {a.max_error:.3g}",
+                           "observed": f"{v:.3e}", "ok": math.isfinite(v) and v <= a.max_error, "reason": a.reason})
+    if a.max_abs is not None:
+        v = max(abs(r["metrics"][a.metric]) for r in res.rows)
+        res.checks.append({"field": a.metric, "norm": "metric", "criterion": f"|value| ≤ {a.max_abs:.3g} at every N",
+                           "observed": f"{v:.3e}", "ok": math.isfinite(v) and v <= a.max_abs, "reason": a.reason})

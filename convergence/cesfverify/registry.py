@@ -23,16 +23,24 @@ class Acceptance:
     """One acceptance figure: a minimum order and/or a maximum error of one field's norm."""
 
     def __init__(self, where, t):
-        known = {"field", "norm", "min_order", "max_error", "fit", "sets", "reason"}
+        known = {"field", "metric", "norm", "min_order", "max_error", "max_abs", "fit", "sets", "reason"}
         _no_unknown(where, t, known)
-        self.field = _get(where, t, "field", str)
+        self.field = _get(where, t, "field", str, None)
+        self.metric = _get(where, t, "metric", str, None)
+        if (self.field is None) == (self.metric is None):
+            raise RegistryError(f"{where}: give exactly one of field (an error norm) or metric (a summary.json metric)")
         self.norm = _get(where, t, "norm", str, "L1")
         if self.norm not in NORMS:
             raise RegistryError(f"{where}: norm = '{self.norm}' is not one of {', '.join(NORMS)}")
         self.min_order = _get(where, t, "min_order", (int, float), None)
         self.max_error = _get(where, t, "max_error", (int, float), None)
-        if self.min_order is None and self.max_error is None:
-            raise RegistryError(f"{where}: give min_order or max_error (or both)")
+        self.max_abs = _get(where, t, "max_abs", (int, float), None)
+        if self.min_order is None and self.max_error is None and self.max_abs is None:
+            raise RegistryError(f"{where}: give min_order, max_error or max_abs")
+        if self.max_abs is not None and self.metric is None:
+            raise RegistryError(f"{where}: max_abs applies to a metric")
+        if self.max_abs is not None and not self.max_abs >= 0:
+            raise RegistryError(f"{where}: max_abs = {self.max_abs} must be >= 0")
         if self.max_error is not None and not self.max_error > 0:
             raise RegistryError(f"{where}: max_error = {self.max_error} must be > 0")
         self.fit = _get(where, t, "fit", str, "least-squares")
@@ -54,7 +62,7 @@ class Problem:
         self.folder = os.path.dirname(os.path.abspath(path))
         self.file = path
         where = f"{path}: problem[{index}]"
-        known = {"name", "title", "deck", "reference", "analytic", "fields", "weight",
+        known = {"name", "title", "deck", "reference", "analytic", "fields", "metrics", "weight",
                  "quick", "full", "set", "accept", "paper_table_iv"}
         _no_unknown(where, t, known)
         self.name = _get(where, t, "name", str)
@@ -72,6 +80,9 @@ class Problem:
         self.fields = _get(where, t, "fields", list)
         if not self.fields or not all(isinstance(f, str) for f in self.fields):
             raise RegistryError(f"{where}: fields must be a non-empty list of plotfile component names")
+        self.metrics = _get(where, t, "metrics", list, [])
+        if not all(isinstance(m, str) for m in self.metrics):
+            raise RegistryError(f"{where}: metrics must be a list of summary.json metric names")
         self.weight = _get(where, t, "weight", str, None)
         self.resolutions = {}
         for s in SETS:
@@ -91,8 +102,10 @@ class Problem:
         self.accept = []
         for k, a in enumerate(_get(where, t, "accept", list)):
             acc = Acceptance(f"{where}: accept[{k}]", a)
-            if acc.field not in self.fields:
+            if acc.field is not None and acc.field not in self.fields:
                 raise RegistryError(f"{where}: accept[{k}] field '{acc.field}' is not in fields {self.fields}")
+            if acc.metric is not None and acc.metric not in self.metrics:
+                raise RegistryError(f"{where}: accept[{k}] metric '{acc.metric}' is not in metrics {self.metrics}")
             self.accept.append(acc)
         if not self.accept:
             raise RegistryError(f"{where}: a problem needs at least one [[problem.accept]]")

@@ -231,6 +231,19 @@ def write(results, out_dir, set_name, header, paper_tables):
                 ls += ["", fmt(r.orders[(f, norm)]["ls"], ".2f")]
         rows.append(ls)
         doc.table(head, rows)
+        if p.metrics:
+            mh = ["N"]
+            for m in p.metrics:
+                mh += [m, "order"]
+            mrows = []
+            for k, row in enumerate(r.rows):
+                line = [row["n"]]
+                for m in p.metrics:
+                    line.append(fmt(row["metrics"][m]))
+                    line.append("" if k == 0 else fmt(r.orders[("metric", m)]["pairs"][k - 1], ".2f"))
+                mrows.append(line)
+            doc.p("Metrics of the runs (summary.json), with the orders of their magnitudes:")
+            doc.table(mh, mrows)
         doc.table(["field", "norm", "criterion", "observed", "verdict", "reason"],
                   [[c["field"], c["norm"], c["criterion"], c["observed"], "PASS" if c["ok"] else "FAIL", c["reason"]]
                    for c in r.checks])

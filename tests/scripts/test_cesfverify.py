@@ -126,7 +126,10 @@ class ProblemFiles(unittest.TestCase):
         self.bad(GOOD.replace("quick = [8, 16, 32]", "quick = [16, 8, 32]"), ["quick", "increasing"])
         self.bad(GOOD.replace('deck = "d.toml"', 'deck = "none.toml"'), ["deck", "none.toml"])
         self.bad(GOOD.replace('field = "density"', 'field = "pressure"'), ["accept[0]", "pressure"])
-        self.bad(GOOD.replace("min_order = 1.5", ""), ["min_order or max_error"])
+        self.bad(GOOD.replace("min_order = 1.5", ""), ["min_order, max_error or max_abs"])
+        self.bad(GOOD.replace('field = "density"', 'metric = "volume"'), ["metric 'volume'", "not in metrics"])
+        self.bad(GOOD.replace('field = "density"', 'field = "density"\nmetric = "v"'), ["exactly one of field"])
+        self.bad(GOOD.replace("min_order = 1.5", "max_abs = 1e-12"), ["max_abs applies to a metric"])
         self.bad(GOOD + "typo = 1\n", ["unknown key 'typo'"])
         self.bad(GOOD + GOOD, ["name 'p'"])
 
