@@ -103,6 +103,10 @@ class ConvexPolytope {
     start_.assign(1, 0);
   }
   void clip1(const PVec<1>& n, double d, double eps);
+  /// Signed distances s_ and classes cls_ (−1 in, 0 on, +1 out) of the vertices against
+  /// n·x = d; false when the clip is already decided (nothing out: unchanged; nothing
+  /// in: emptied), true when the plane cuts.
+  bool classify(const PVec<D>& n, double d, double eps);
   void clip2(const PVec<2>& n, double d, double eps);
   void clip3(const PVec<3>& n, double d, double eps);
   void appendCap(const PVec<3>& n);
@@ -205,22 +209,29 @@ void ConvexPolytope<D>::clip1(const PVec<1>& n, double d, double eps) {
 }
 
 template <int D>
-void ConvexPolytope<D>::clip2(const PVec<2>& n, double d, double eps) {
+bool ConvexPolytope<D>::classify(const PVec<D>& n, double d, double eps) {
   const int m = static_cast<int>(pts_.size());
   s_.resize(m);
   cls_.resize(m);
   bool anyIn = false, anyOut = false;
   for (int i = 0; i < m; ++i) {
-    s_[i] = detail::dotD<2>(n, pts_[i]) - d;
+    s_[i] = detail::dotD<D>(n, pts_[i]) - d;
     cls_[i] = s_[i] > eps ? 1 : (s_[i] < -eps ? -1 : 0);
     anyIn |= cls_[i] < 0;
     anyOut |= cls_[i] > 0;
   }
-  if (!anyOut) return;
+  if (!anyOut) return false;  // nothing beyond the plane: unchanged
   if (!anyIn) {
-    setEmpty();
-    return;
+    setEmpty();  // nothing strictly inside: empty
+    return false;
   }
+  return true;
+}
+
+template <int D>
+void ConvexPolytope<D>::clip2(const PVec<2>& n, double d, double eps) {
+  if (!classify(n, d, eps)) return;
+  const int m = static_cast<int>(pts_.size());
   // Sutherland–Hodgman on the loop.
   newPts_.clear();
   for (int i = 0; i < m; ++i) {
@@ -238,21 +249,8 @@ void ConvexPolytope<D>::clip2(const PVec<2>& n, double d, double eps) {
 
 template <int D>
 void ConvexPolytope<D>::clip3(const PVec<3>& n, double d, double eps) {
+  if (!classify(n, d, eps)) return;
   const int m = static_cast<int>(pts_.size());
-  s_.resize(m);
-  cls_.resize(m);
-  bool anyIn = false, anyOut = false;
-  for (int i = 0; i < m; ++i) {
-    s_[i] = detail::dotD<3>(n, pts_[i]) - d;
-    cls_[i] = s_[i] > eps ? 1 : (s_[i] < -eps ? -1 : 0);
-    anyIn |= cls_[i] < 0;
-    anyOut |= cls_[i] > 0;
-  }
-  if (!anyOut) return;
-  if (!anyIn) {
-    setEmpty();
-    return;
-  }
   // Step 1. Clip every face loop (Sutherland–Hodgman); collect the points on the plane.
   newPts_.clear();
   newStart_.assign(1, 0);
