@@ -75,23 +75,34 @@ class OutputSchedule {
   int npts_ = 0;
 };
 
+/// Deterministic global sums (box order, bitwise the same for any number of ranks) of
+/// per-cell quantities over the valid cells: `per(l, i, j, k, acc)` adds cell (i, j, k)
+/// of local box l into acc[0 .. width).
+template <int D, class F>
+std::vector<Real> levelSums(const LevelData<D>& ld, int width, F&& per) {
+  std::vector<int> ids;
+  std::vector<std::vector<Real>> vals;
+  for (int l = 0; l < ld.numLocal(); ++l) {
+    std::vector<Real> s(width, 0.0);
+    forEachCell(ld.validBox(l), [&](int i, int j, int k) { per(l, i, j, k, s.data()); });
+    ids.push_back(ld.globalIndex(l));
+    vals.push_back(std::move(s));
+  }
+  return mpi::orderedSum(ids, vals, ld.layout().size(), width);
+}
+
 /// Totals Σ φ V of every component over the valid cells, summed in box order
 /// (bitwise the same on any number of ranks for the same layout).
 template <int D>
 std::vector<Real> conservedTotals(const LevelData<D>& ld) {
   const int nc = ld.nComp();
   const Real vol = ld.domain().cellVolume();
-  std::vector<int> ids;
-  std::vector<std::vector<Real>> vals;
-  for (int l = 0; l < ld.numLocal(); ++l) {
-    std::vector<Real> s(nc, 0.0);
-    ConstView v = ld[l].view();
-    for (int n = 0; n < nc; ++n) forEachCell(ld.validBox(l), [&](int i, int j, int k) { s[n] += v(i, j, k, n); });
-    for (auto& x : s) x *= vol;
-    ids.push_back(ld.globalIndex(l));
-    vals.push_back(std::move(s));
-  }
-  return mpi::orderedSum(ids, vals, ld.layout().size(), nc);
+  std::vector<Real> t = levelSums<D>(ld, nc, [&](int l, int i, int j, int k, Real* acc) {
+    const ConstView v = ld[l].view();
+    for (int n = 0; n < nc; ++n) acc[n] += v(i, j, k, n);
+  });
+  for (Real& x : t) x *= vol;
+  return t;
 }
 
 /// Stops the run with a diagnosis if any valid value is not finite.

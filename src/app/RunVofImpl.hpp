@@ -56,21 +56,6 @@ void paintPhases(LevelData<D>& frac, const std::vector<std::unique_ptr<setup::Sh
   }
 }
 
-/// Deterministic global sums (box order) of per-cell quantities: `per(l, i, j, k, out)`
-/// adds into out[0..width).
-template <int D, class F>
-std::vector<Real> levelSums(const LevelData<D>& ld, int width, F&& per) {
-  std::vector<int> ids;
-  std::vector<std::vector<Real>> vals;
-  for (int l = 0; l < ld.numLocal(); ++l) {
-    std::vector<Real> s(width, 0.0);
-    forEachCell(ld.validBox(l), [&](int i, int j, int k) { per(l, i, j, k, s.data()); });
-    ids.push_back(ld.globalIndex(l));
-    vals.push_back(std::move(s));
-  }
-  return mpi::orderedSum(ids, vals, ld.layout().size(), width);
-}
-
 }  // namespace vofrun
 
 template <int D>
@@ -167,7 +152,7 @@ RunSummary runVof(const io::Deck& deck, const RunOptions& opts) {
         diag = 2 * std::sqrt(diag);
         const Real vol = domain.cellVolume();
         const int w = 4 * (nPh - 1);
-        const std::vector<Real> s = vofrun::levelSums<D>(frac, w, [&](int l, int i, int j, int k, Real* acc) {
+        const std::vector<Real> s = levelSums<D>(frac, w, [&](int l, int i, int j, int k, Real* acc) {
           const ConstView v = frac[l].view(), v0 = initial[l].view();
           const std::array<Real, 3> x = domain.cellCentre(i, j, k);
           for (int a = 0; a + 1 < nPh; ++a) {
