@@ -29,3 +29,13 @@ file(GLOB CESF_INTEGRATION CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integra
 foreach(f ${CESF_INTEGRATION})
   include(${f})
 endforeach()
+
+# A Physics that lacks a hook must fail to compile, with the concept named in the
+# message: the test builds a target that is not part of `all` and passes when the
+# compiler's output names hydro::GodunovPhysics (a successful build prints no such name).
+add_library(hydro_compile_fail OBJECT EXCLUDE_FROM_ALL compile_fail/physics_missing_hook.cpp)
+target_link_libraries(hydro_compile_fail PRIVATE cesf_lib)
+add_test(NAME hydro_concept_compile_fail
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target hydro_compile_fail)
+set_tests_properties(hydro_concept_compile_fail PROPERTIES
+  PASS_REGULAR_EXPRESSION "constraint[^\n]*GodunovPhysics")

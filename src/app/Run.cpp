@@ -55,6 +55,10 @@ std::string RunSummary::json() const {
   for (std::size_t i = 0; i < metrics.size(); ++i)
     s += fmt::format("{}\n    {}: {}", i ? "," : "", jsonString(metrics[i].first), jsonNumber(metrics[i].second));
   s += metrics.empty() ? "},\n" : "\n  },\n";
+  s += "  \"timers\": {";
+  for (std::size_t i = 0; i < timers.size(); ++i)
+    s += fmt::format("{}\n    {}: {}", i ? "," : "", jsonString(timers[i].first), jsonNumber(timers[i].second));
+  s += timers.empty() ? "},\n" : "\n  },\n";
   s += "  \"files\": [";
   for (std::size_t i = 0; i < files.size(); ++i) s += (i ? ", " : "") + jsonString(files[i]);
   s += "]\n}\n";

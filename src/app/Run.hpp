@@ -39,6 +39,9 @@ struct RunSummary {
   /// Results of the integrator's own (e.g. the interface errors of a vof run), written
   /// as "metrics" in summary.json in this order.
   std::vector<std::pair<std::string, double>> metrics;
+  /// Seconds per part of the steps (the slowest rank's), written as "timers" in
+  /// summary.json and at the end of run.log; empty for a run without them.
+  std::vector<std::pair<std::string, double>> timers;
   double cellUpdatesPerSecond() const { return wallSeconds > 0 ? cellUpdates / wallSeconds : 0; }
   /// As JSON text.
   std::string json() const;

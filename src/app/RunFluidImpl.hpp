@@ -88,7 +88,10 @@ RunSummary runFluid(const io::Deck& deck, const RunOptions& opts) {
   runTimeLoop(
       deck, opts, out, log, sum, names, [&] { return integrator.stableDt(U, 1.0); },
       [&](Real dt) { integrator.advance(U, dt); }, [&](long step, Real t) { checkFinite(U, names, step, t); },
-      writeOutputs, [&] { return conservedTotals(U); }, [] {});
+      writeOutputs, [&] { return integrator.totals(U); },
+      [&] {
+        for (const auto& [name, sec] : integrator.timers().named()) sum.timers.push_back({name, mpi::allMax(sec)});
+      });
   return sum;
 }
 

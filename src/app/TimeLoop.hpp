@@ -93,6 +93,14 @@ void runTimeLoop(const io::Deck& deck, const RunOptions& opts, OutputSchedule& o
   sum.tFinal = t;
   sum.wallSeconds = std::chrono::duration<double>(clock::now() - wallStart).count();
   finish();
+  if (!sum.timers.empty()) {
+    std::string t = "time per part of the step (slowest rank):";
+    double all = 0;
+    for (const auto& [name, sec] : sum.timers) all += sec;
+    for (const auto& [name, sec] : sum.timers)
+      t += fmt::format(" {} {:.3g} s ({:.0f} %);", name, sec, all > 0 ? 100 * sec / all : 0.0);
+    log.footer(t);
+  }
   log.footer(fmt::format("done: {} steps to t = {:.6g} in {}, {:.3g} cell-updates/s", step, t,
                          formatDuration(sum.wallSeconds), sum.cellUpdatesPerSecond()));
   if (mpi::isRoot()) io::writeFileAtomic(out.path("summary.json"), sum.json());

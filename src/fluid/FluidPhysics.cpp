@@ -22,9 +22,33 @@ void FluidPhysics::primToCons(const Real* q, Real* U) const {
   U[URHOQ] = rho * q[QQ];
 }
 
-void FluidPhysics::correct(const Real* q, const Real* a, const Real* dU, Real* qo) const {
+std::vector<Parity> FluidPhysics::parities() {
+  return {Parity::scalar(), Parity::vector(0), Parity::vector(1), Parity::vector(2), Parity::scalar(),
+          Parity::scalar()};
+}
+
+void FluidPhysics::placeholder(Real* q, Real* a) const {
+  const Real rho = 1, p = 1;
+  const Real e = eos_->energyFromPressure(rho, p);
+  const Real c2 = eos_->soundSpeedSquared(rho, e);
+  q[QRHO] = rho;
+  q[QU] = q[QV] = q[QW] = 0;
+  q[QREINT] = rho * e;
+  q[QPRES] = p;
+  q[QQ] = 0;
+  a[ACS] = std::sqrt(c2);
+  a[AKS] = rho * c2;
+  a[APE] = eos_->pE(rho, e);
+  a[APRE] = eos_->pRhoE(rho, e);
+  a[AG1] = rho * c2 / p;
+}
+
+namespace {
+
+/// The corrected traced state of one cell (eqs. 56, 58, 59–62); see FluidPhysics::correct.
+inline void correctState(const FluidPhysics& phys, const Real* q, const Real* a, const Real* dU, Real* qo) {
   Real U[kNumCons];
-  primToCons(q, U);
+  phys.primToCons(q, U);
   for (int n = 0; n < kNumCons; ++n) U[n] += dU[n];
   const Real rho = U[URHO];
   if (!(rho > 0)) {  // safeguard: keep the traced state
@@ -50,30 +74,90 @@ void FluidPhysics::correct(const Real* q, const Real* a, const Real* dU, Real* q
   qo[QQ] = Q;
 }
 
-void FluidPhysics::flux(int d, const Real* qL, const Real* aL, const Real* qR, const Real* aR, Real* F) const {
-  // Step 1. The two states in the face frame: normal d, tangential d+1, d+2 (cyclic).
-  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
-  auto faceState = [&](const Real* q, const Real* a) {
-    FaceState s;
-    s.rho = q[QRHO];
-    s.un = q[QU + d];
-    s.ut1 = q[QU + t1];
-    s.ut2 = q[QU + t2];
-    s.rhoe = q[QREINT];
-    s.p = q[QPRES];
-    s.Q = q[QQ];
-    s.ks = a[AG1] * q[QPRES];  // ρc² ≈ Γ₁ P at the traced pressure
-    return s;
-  };
-  const FaceState L = faceState(qL, aL), R = faceState(qR, aR);
-  // Step 2. The Riemann solve and the flux back in the global frame.
-  const FaceFlux f = solveFace(opt_.riemann, L, R);
+/// One side of a d-face in the face frame: normal d, tangential d+1, d+2 (cyclic).
+inline FaceState faceState(int d, int t1, int t2, const Real* q, const Real* a) {
+  FaceState s;
+  s.rho = q[QRHO];
+  s.un = q[QU + d];
+  s.ut1 = q[QU + t1];
+  s.ut2 = q[QU + t2];
+  s.rhoe = q[QREINT];
+  s.p = q[QPRES];
+  s.Q = q[QQ];
+  s.ks = a[AG1] * q[QPRES];  // ρc² ≈ Γ₁ P at the traced pressure
+  return s;
+}
+
+/// The face-frame flux back in the global frame.
+inline void globalFlux(int d, int t1, int t2, const FaceFlux& f, Real* F) {
   F[URHO] = f.f[0];
   F[UMX + d] = f.f[1];
   F[UMX + t1] = f.f[2];
   F[UMX + t2] = f.f[3];
   F[UENER] = f.f[4];
   F[URHOQ] = f.f[5];
+}
+
+/// The fluxes of a row of faces with one solver, inlined into the loop.
+template <class Solve>
+void fluxRowWith(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
+                 const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
+                 const hydro::RowsOut<kNumCons>& F, Solve solve) {
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  for (int i = 0; i < n; ++i) {
+    Real ql[kNumPrim], qr[kNumPrim], al[kNumAux], ar[kNumAux], fl[kNumCons];
+    for (int m = 0; m < kNumPrim; ++m) {
+      ql[m] = qL[m][i];
+      qr[m] = qR[m][i];
+    }
+    for (int m = 0; m < kNumAux; ++m) {
+      al[m] = aL[m][i];
+      ar[m] = aR[m][i];
+    }
+    globalFlux(d, t1, t2, solve(faceState(d, t1, t2, ql, al), faceState(d, t1, t2, qr, ar)), fl);
+    for (int m = 0; m < kNumCons; ++m) F[m][i] = fl[m];
+  }
+}
+
+}  // namespace
+
+void FluidPhysics::correct(int /*d*/, const Real* q, const Real* a, const Real* dU, Real* qo) const {
+  correctState(*this, q, a, dU, qo);
+}
+
+void FluidPhysics::correctRow(int /*d*/, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& a,
+                              const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
+  for (int i = 0; i < n; ++i) {
+    Real qi[kNumPrim], ai[kNumAux], du[kNumCons], qo[kNumPrim];
+    for (int m = 0; m < kNumPrim; ++m) qi[m] = q[m][i];
+    for (int m = 0; m < kNumAux; ++m) ai[m] = a[m][i];
+    for (int m = 0; m < kNumCons; ++m) du[m] = dU[m][i];
+    correctState(*this, qi, ai, du, qo);
+    for (int m = 0; m < kNumPrim; ++m) qOut[m][i] = qo[m];
+  }
+}
+
+void FluidPhysics::flux(int d, const Real* qL, const Real* aL, const Real* qR, const Real* aR, Real* F) const {
+  // Step 1. The two states in the face frame: normal d, tangential d+1, d+2 (cyclic).
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  // Step 2. The Riemann solve and the flux back in the global frame.
+  globalFlux(d, t1, t2, solveFace(opt_.riemann, faceState(d, t1, t2, qL, aL), faceState(d, t1, t2, qR, aR)), F);
+}
+
+void FluidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
+                           const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
+                           const hydro::RowsOut<kNumCons>& F) const {
+  // The solver is chosen here, once per row; each branch inlines its solver in the loop.
+  switch (opt_.riemann) {
+    case RiemannSolver::ColellaGlaz:
+      return fluxRowWith(d, n, qL, aL, qR, aR, F, [](const FaceState& l, const FaceState& r) { return colellaGlazFlux(l, r); });
+    case RiemannSolver::HLLC:
+      return fluxRowWith(d, n, qL, aL, qR, aR, F, [](const FaceState& l, const FaceState& r) { return hllcFlux(l, r); });
+    case RiemannSolver::Exact:
+      return fluxRowWith(d, n, qL, aL, qR, aR, F,
+                         [](const FaceState& l, const FaceState& r) { return exactIdealGasFlux(l, r); });
+  }
+  throw LogicError("FluidPhysics::fluxRow: invalid RiemannSolver value");
 }
 
 }  // namespace cesf::fluid

@@ -14,6 +14,8 @@
 #include "fluid/riemann/RiemannSolvers.hpp"
 #include "grid/Box.hpp"
 #include "grid/FArray.hpp"
+#include "grid/PhysBC.hpp"
+#include "hydro/Physics.hpp"
 #include "materials/MaterialModel.hpp"
 #include "materials/Tensor.hpp"
 
@@ -30,12 +32,15 @@ struct FluidOptions {
   bool split = false;
 };
 
-/// The fluid Physics. Holds a shared reference to its EOS.
+/// The fluid Physics of the CTU driver (hydro::GodunovPhysics). Holds a shared
+/// reference to its EOS.
 class FluidPhysics {
  public:
   static constexpr int kNumCons = fluid::kNumCons;
   static constexpr int kNumPrim = fluid::kNumPrim;
   static constexpr int kNumAux = fluid::kNumAux;
+  /// A gas carries nothing from step to step beyond U.
+  static constexpr int kNumCarried = 0;
   /// Ghost cells U needs: the cells next to the box (one beyond valid) are traced, and
   /// their flattening χ (eq. 78: the minimum over ±1 of χ̃, which reads P two cells
   /// further by eq. 74) reads q three cells beyond them; the PPM tracing itself reads
@@ -55,10 +60,10 @@ class FluidPhysics {
   /// χ of eqs. (74)–(78) (or 1 when flattening is off).
   template <int D>
   void flattening(const Box<D>& cells, ConstView q, ConstView a, View chi) const;
-  /// The traced states of direction d (eqs. 64–90).
+  /// The traced states of direction d (eqs. 64–90). `carried` is unused (kNumCarried = 0).
   template <int D>
-  void trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi, View qm,
-             View qp) const;
+  void trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi,
+             ConstView carried, View qm, View qp) const;
 
   /// q → U for one state: ρ, ρv, ρ𝓔 + ½ρv·v + ρQ, ρQ (eq. 92).
   void primToCons(const Real* q, Real* U) const;
@@ -67,14 +72,30 @@ class FluidPhysics {
   /// P' = P + P_𝓔 Δ𝓔 + P_ρ𝓔 Δ(ρ𝓔) of eqs. (61)–(62) (eq. 62b read as Δ(ρ𝓔) = (ρ𝓔)' − ρ𝓔,
   /// which makes the update exact for the ideal gas). A correction that would make ρ or P
   /// non-positive is dropped (the state keeps its traced value: first order there).
-  void correct(const Real* q, const Real* a, const Real* dU, Real* qOut) const;
+  /// The conserved variables of the gas do not depend on the direction d of the traced
+  /// states; d is part of the driver's contract (the solid's corrections need it).
+  void correct(int d, const Real* q, const Real* a, const Real* dU, Real* qOut) const;
+  /// `correct` over a row of n cells (hydro::GodunovPhysics::correctRow).
+  void correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& a,
+                  const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const;
   /// The Godunov flux through a d-face (global frame) by the chosen Riemann solver.
   void flux(int d, const Real* qL, const Real* aL, const Real* qR, const Real* aR, Real* F) const;
+  /// The fluxes through a row of n d-faces; the Riemann solver is chosen once per row,
+  /// outside the loop over the faces (hydro::GodunovPhysics::fluxRow).
+  void fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
+               const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
+               const hydro::RowsOut<kNumCons>& F) const;
+  /// The state written where the gas is absent (a masked cell): ρ = 1, v = 0, P = 1 and
+  /// the auxiliaries of the EOS there (never fluxed or updated).
+  void placeholder(Real* q, Real* a) const;
+  /// How the conserved components mirror at a reflecting wall or symmetry plane:
+  /// ρ, ρE, ρQ even; ρv_a odd under the mirror normal to a.
+  static std::vector<Parity> parities();
   /// Eq. (63): U1 += dt G(q̄) with q̄ = ½(q(U0) + q(U1)): the reaction (106) converts ρQ
   /// into internal energy at fixed ρE (E includes Q), ρQ ← ρQ − ρ min(Q, Q̇(q̄) dt); the body
   /// force adds ρ̄g to the momentum and ρ̄ v̄·g to the energy.
   template <int D>
-  void sources(const Box<D>& cells, ConstView U0, View U1, Real dt) const;
+  void sources(const Box<D>& cells, ConstView U0, View U1, Real dt, View carried = {}) const;
 
   /// The largest signal rate max_d (|v_d| + c)/Δx_d over `cells` of U (for the CFL step).
   template <int D>
@@ -84,5 +105,8 @@ class FluidPhysics {
   std::shared_ptr<const materials::FluidEos> eos_;
   FluidOptions opt_;
 };
+
+static_assert(hydro::GodunovPhysics<FluidPhysics, 1> && hydro::GodunovPhysics<FluidPhysics, 2> &&
+              hydro::GodunovPhysics<FluidPhysics, 3>);
 
 }  // namespace cesf::fluid

@@ -55,12 +55,12 @@ void FluidPhysics::flattening(const Box<D>& cells, ConstView q, ConstView a, Vie
 
 template <int D>
 void FluidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi,
-                         View qm, View qp) const {
+                         ConstView /*carried*/, View qm, View qp) const {
   traceDirection<D>(d, cells, dt, dx, opt_.reconstruction, q, a, chi, qm, qp);
 }
 
 template <int D>
-void FluidPhysics::sources(const Box<D>& cells, ConstView U0, View U1, Real dt) const {
+void FluidPhysics::sources(const Box<D>& cells, ConstView U0, View U1, Real dt, View /*carried*/) const {
   const bool force = opt_.bodyForce.squaredNorm() > 0;
   const auto* gas = dynamic_cast<const materials::ReactingIdealGas*>(eos_.get());
   const bool react = gas && gas->params().Qdot0 > 0;

@@ -1,95 +1,132 @@
 #pragma once
 /// \file UnsplitGodunov.hpp
 /// \brief The unsplit corner-transport-upwind (CTU) Godunov driver of §4.2.1,
-/// eqs. (53)–(58), written once for every phase (Colella 1990; Saltzman 1994).
+/// eqs. (53)–(58) and (63), written once for every phase (Colella 1990; Saltzman 1994).
 ///
 /// The driver knows the algorithm's structure — predictor fluxes, transverse corrections
 /// of the traced states in conserved variables, corner-coupled final fluxes, the
-/// conservative update — and nothing of the physics. A phase supplies a `Physics` class:
+/// conservative update — and nothing of the physics, which comes from a class that
+/// satisfies `hydro::GodunovPhysics` (Physics.hpp). In D = 1 the predictor flux is the
+/// final flux; in 2D the final states are corrected by the other direction's predictor
+/// flux with Δt/(2Δ); in 3D six secondary fluxes F̃^{d|e} with Δt/(3Δ) corrections
+/// (eqs. 55–56) feed the Δt/(2Δ) corner-coupled corrections of eq. (58): 12 Riemann
+/// solves per cell.
 ///
-/// \code
-///   struct Physics {
-///     static constexpr int kNumCons, kNumPrim, kNumAux;  // component counts
-///     static constexpr int kGhost;                        // ghost cells U needs
-///     // Primitive q and auxiliary a (EOS derivatives, sound speed) on `cells` from U.
-///     template <int D> void primitives(const Box<D>& cells, ConstView U, View q, View a) const;
-///     // A per-cell limiter χ ∈ [0, 1] on `cells` (eqs. 74–78); 1 when unused.
-///     template <int D> void flattening(const Box<D>& cells, ConstView q, ConstView a, View chi) const;
-///     // Time-centred states at the low (qm) and high (qp) d-faces of every cell of
-///     // `cells` (eqs. 64–90).
-///     template <int D> void trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q,
-///                                 ConstView a, ConstView chi, View qm, View qp) const;
-///     // One state: q → U.
-///     void primToCons(const Real* q, Real* U) const;
-///     // One state: the traced q of a cell with auxiliaries a, corrected by the conserved
-///     // increment dU (eqs. 56, 58), back to primitives with the thermodynamic update of
-///     // eqs. (59)–(62).
-///     void correct(const Real* q, const Real* a, const Real* dU, Real* qOut) const;
-///     // The flux through a d-face from its left and right states (global frame).
-///     void flux(int d, const Real* qL, const Real* aL, const Real* qR, const Real* aR,
-///               Real* F) const;
-///     // Source terms of eq. (63) on `cells`: U1 += dt G(½(q(U0) + q(U1))).
-///     template <int D> void sources(const Box<D>& cells, ConstView U0, View U1, Real dt) const;
-///   };
-/// \endcode
+/// The step comes in three parts that a coupled update calls apart (the cut-cell
+/// update of §2 uses the fluxes but not the plain update):
+///  1. `computeFluxes`: the face fluxes F^d of a box (eqs. 54–58) into a `BoxFluxes`;
+///  2. `update`: the conservative update of eq. (53) from given fluxes;
+///  3. `sources`: the time-centred sources of eq. (63).
+/// `advanceBox` calls them in that order (bit for bit the same as calling them apart).
 ///
-/// In D = 1 the predictor flux is the final flux; in 2D the final states are corrected
-/// by the other direction's predictor flux with Δt/(2Δ); in 3D six secondary fluxes
-/// F̃^{d|e} with Δt/(3Δ) corrections (eqs. 55–56) feed the Δt/(2Δ) corner-coupled
-/// corrections of eq. (58): 12 Riemann solves per cell.
+/// Faces: the fluxes normal to d of the cells of a box live on the node box
+/// `surroundingNodes(cells, d)`; face index c in direction d is the low d-face of
+/// cell c (the one convention of the code, as in Chombo).
+///
+/// Ghost cells: U must hold Physics::kGhost filled ghosts around the box. The traced
+/// states are needed on the box grown by one (the cells beside it feed the faces of the
+/// box and the transverse corrections of the cells next to them), the tracing and
+/// flattening of those cells read the rest (the Physics derives kGhost; for the fluid,
+/// Reconstruction.hpp).
 
 #include <array>
+#include <vector>
 
 #include "core/Real.hpp"
 #include "grid/Box.hpp"
 #include "grid/FArray.hpp"
+#include "hydro/Physics.hpp"
+#include "hydro/StepTimers.hpp"
 
 namespace cesf::hydro {
 
-/// Scratch arrays of one box, reused from box to box (re-defined only when the box
-/// changes).
-template <int D, class Physics>
-struct CTUWorkspace {
-  Box<D> valid;                        ///< the box the workspace was defined for
-  FArray<D> q, a, chi;                 ///< primitives, auxiliaries, flattening on valid grown by kGhost - 2
-  std::array<FArray<D>, 3> qm, qp;     ///< traced states at low / high d-faces (valid grown by 1)
-  std::array<FArray<D>, 3> fPred;      ///< predictor fluxes F̃^d (eq. 54), on d-faces
-  std::array<FArray<D>, 6> fSec;       ///< secondary fluxes F̃^{d|e} (eq. 55), 3D only
-  std::array<FArray<D>, 3> fFinal;     ///< final fluxes F^d (eq. 57)
-  FArray<D> U0;                        ///< Uⁿ on valid, for the time-centred sources (eq. 63c)
-  void define(const Box<D>& v);
+/// The face fluxes of the cells of one box: `f[d]` holds the fluxes through the faces
+/// normal to d, on `surroundingNodes(cells, d)`, per unit area and time.
+template <int D>
+struct BoxFluxes {
+  std::array<FArray<D>, D> f;
+  /// Sizes the arrays for the faces of `cells` with `nComp` components (re-defined only
+  /// when the box changes).
+  void define(const Box<D>& cells, int nComp);
 };
 
-/// One CTU step of a box, and the pieces a level driver needs.
+/// Per-cell switches of one box that a coupled update sets (each an empty view when
+/// unused). Values are read as flags: 0 is off, anything else on.
+struct CellMasks {
+  /// Where the phase is present, its extension border included (§4.1); on the box grown
+  /// by Physics::kGhost. No primitive is computed where it is 0 (the cell holds the
+  /// Physics' placeholder), and the fluxes of every face with an absent side are 0.
+  /// The caller marks `firstOrder` the cells whose stencils reach absent cells.
+  ConstView present;
+  /// Where the traced states drop to first order: q at every face of the cell is the
+  /// cell value (paper, end of §4.2: next to extended data); on the box grown by 1.
+  ConstView firstOrder;
+};
+
+/// One CTU step of a box, in parts, for a Physics that satisfies the contract.
 template <int D, class Physics>
+  requires GodunovPhysics<Physics, D>
 class UnsplitGodunov {
  public:
+  static constexpr int NC = Physics::kNumCons, NP = Physics::kNumPrim, NA = Physics::kNumAux;
+
   /// Keeps a reference to `phys`, which must outlive the driver.
   explicit UnsplitGodunov(const Physics& phys) : phys_(phys) {}
 
-  /// Advances the conserved state U (Physics::kNumCons components, Physics::kGhost ghost
-  /// cells filled) of the cells of `valid` by dt, eq. (53) then the sources of eq. (63).
-  /// The final face fluxes (times nothing: per unit area and time) are left in
-  /// `workspace().fFinal` for refluxing and diagnostics.
-  void advanceBox(const Box<D>& valid, View U, const std::array<Real, D>& dx, Real dt);
+  /// Part 1. The face fluxes F^d of the cells of `valid` (eqs. 54–58) over a step dt, into
+  /// `F` (defined here for `valid`). U holds kGhost filled ghosts; `carried` (the
+  /// Physics' kNumCarried fields, same ghosts) is read by the tracing.
+  void computeFluxes(const Box<D>& valid, ConstView U, const std::array<Real, D>& dx, Real dt, BoxFluxes<D>& F,
+                     const CellMasks& masks = {}, ConstView carried = {});
+
+  /// Part 2. Eq. (53): U −= Δt/Δx_d (F_d(c + e_d) − F_d(c)) on `valid`, the directions in
+  /// order 0, 1, 2, component after component.
+  void update(const Box<D>& valid, View U, const BoxFluxes<D>& F, const std::array<Real, D>& dx, Real dt);
+
+  /// Part 3. The sources of eq. (63) on `valid`: U1 += Δt G(½(q(U0) + q(U1))), U0 = Uⁿ.
+  void sources(const Box<D>& valid, ConstView U0, View U1, Real dt, View carried = {});
+
+  /// Parts 1–3 in order: the step of eqs. (53)–(63) of one box. The fluxes stay in
+  /// `fluxes()` (for refluxing and diagnostics).
+  void advanceBox(const Box<D>& valid, View U, const std::array<Real, D>& dx, Real dt, View carried = {});
 
   /// One sweep of a dimensionally split step (a comparison option, not the paper's
   /// method): the predictor flux of direction d alone (eq. 54 with the 1D tracing) updates
   /// the cells of `valid`; U's ghost cells must be current (the level exchanges between
-  /// sweeps). With `sources`, the sources of eq. (63) follow, time-centred over this sweep.
-  void sweepBox(int d, const Box<D>& valid, View U, const std::array<Real, D>& dx, Real dt, bool sources);
+  /// sweeps). With `withSources`, the sources of eq. (63) follow, time-centred over this sweep.
+  void sweepBox(int d, const Box<D>& valid, View U, const std::array<Real, D>& dx, Real dt, bool withSources,
+                View carried = {});
 
-  /// The scratch arrays of the last box.
-  const CTUWorkspace<D, Physics>& workspace() const { return ws_; }
+  /// The fluxes of the last `advanceBox` or `sweepBox` (direction d only for a sweep).
+  const BoxFluxes<D>& fluxes() const { return fluxes_; }
+  /// Time spent in each part since the driver was made (or reset).
+  const StepTimers& timers() const { return timers_; }
+  StepTimers& timers() { return timers_; }
 
  private:
-  void saveAndUpdate(const Box<D>& valid, View U, int d0, int d1, const std::array<Real, D>& dx, Real dt);
-  void correctedFluxes(int d, const Box<D>& faces, int e, int f, Real ce, Real cf,
-                       const FArray<D>* Fe, const FArray<D>* Ff, FArray<D>& out);
+  /// Scratch arrays of one box, reused from box to box (re-defined only when the box
+  /// changes).
+  struct Workspace {
+    Box<D> valid;                     ///< the box the workspace was defined for
+    FArray<D> q, a, chi;              ///< primitives, auxiliaries on valid grown by kGhost; χ on valid grown by 1
+    std::array<FArray<D>, 3> qm, qp;  ///< traced states at low / high d-faces (valid grown by 1)
+    std::array<FArray<D>, 3> fPred;   ///< predictor fluxes F̃^d (eq. 54) on d-faces of valid grown by 1
+    std::array<FArray<D>, 6> fSec;    ///< secondary fluxes F̃^{d|e} (eq. 55), 3D only
+    FArray<D> U0;                     ///< Uⁿ on valid, for the time-centred sources (eq. 63c)
+    std::vector<Real> rows;           ///< row scratch: corrected states and increments
+    int rowLen = 0;                   ///< entries per scratch row
+    void define(const Box<D>& v);
+  };
+
+  void primitivesAndTrace(const Box<D>& valid, ConstView U, const std::array<Real, D>& dx, Real dt,
+                          const CellMasks& masks, ConstView carried, bool allDirections, int onlyDir);
+  void facePass(int d, const Box<D>& faces, int e, int f, Real ce, Real cf, const FArray<D>* Fe,
+                const FArray<D>* Ff, FArray<D>& out, const CellMasks& masks);
+
   const Physics& phys_;
-  CTUWorkspace<D, Physics> ws_;
-  std::array<Real, D> dx_{};
-  Real dt_ = 0;
+  Workspace ws_;
+  BoxFluxes<D> fluxes_;
+  StepTimers timers_;
 };
 
 }  // namespace cesf::hydro

@@ -2,10 +2,12 @@
 /// \file UnsplitGodunovImpl.hpp
 /// \brief Definitions of UnsplitGodunov<D, Physics> (eqs. 53–58, 63).
 ///
-/// Index conventions: the face with index c in direction d is the low d-face of cell c.
-/// Face arrays are stored on cell-type boxes whose high end is extended by one in d.
-/// qm[d](c) is the state at the low d-face of cell c (the right state of face c), qp[d](c)
-/// the state at its high d-face (the left state of face c + e_d).
+/// Index conventions: the face with index c in direction d is the low d-face of cell c;
+/// face arrays live on node boxes (`surroundingNodes`). qm[d](c) is the state at the low
+/// d-face of cell c (the right state of face c), qp[d](c) the state at its high d-face
+/// (the left state of face c + e_d). A row of faces normal to d at (j, k) thus takes its
+/// left states from the qp row of the cells shifted by −e_d and its right states from the
+/// qm row at (j, k): pointers, no gather.
 
 #include <algorithm>
 
@@ -19,13 +21,6 @@ namespace detail {
 /// Index of the ordered pair (d | e), d ≠ e, among the six of 3D.
 constexpr int pairIndex(int d, int e) { return 2 * d + (e > d ? e - 1 : e); }
 
-/// The d-faces of the cells of b, as a cell-type index box.
-template <int D>
-Box<D> faceBox(Box<D> b, int d) {
-  b.growHi(d, 1);
-  return b;
-}
-
 /// b grown by one in every direction of D except those listed.
 template <int D>
 Box<D> growExcept(Box<D> b, int skip0, int skip1 = -1) {
@@ -34,19 +29,42 @@ Box<D> growExcept(Box<D> b, int skip0, int skip1 = -1) {
   return b;
 }
 
+/// Pointer to the entry (i0, j, k, n) of view v: the start of a row at column i0.
+template <typename T>
+inline T* rowAt(const ArrayView<T>& v, int i0, int j, int k, int n) {
+  return v.row(j, k, n) + (i0 - v.lo[0]);
+}
+
 }  // namespace detail
 
+template <int D>
+void BoxFluxes<D>::define(const Box<D>& cells, int nComp) {
+  for (int d = 0; d < D; ++d) {
+    const Box<D> fb = surroundingNodes(cells, d);
+    if (f[d].box() == fb && f[d].nComp() == nComp) continue;
+    if (f[d].nComp() == nComp && f[d].box().size() == fb.size() && f[d].box().type() == fb.type())
+      f[d].rebox(fb);  // same shape: every face is written before it is read
+    else
+      f[d].define(fb, nComp);
+  }
+}
+
 template <int D, class Physics>
-void CTUWorkspace<D, Physics>::define(const Box<D>& v) {
-  if (v == valid && q.nComp() == Physics::kNumPrim) return;
-  if (q.nComp() == Physics::kNumPrim && v.size() == valid.size()) {
+  requires GodunovPhysics<Physics, D>
+void UnsplitGodunov<D, Physics>::Workspace::define(const Box<D>& v) {
+  constexpr int NPr = Physics::kNumPrim, NCo = Physics::kNumCons;
+  rowLen = v.size(0) + 3;  // a row of faces of the box grown by one
+  const std::size_t rowsNeeded = static_cast<std::size_t>(2 * NPr + NCo) * static_cast<std::size_t>(rowLen);
+  if (rows.size() < rowsNeeded) rows.resize(rowsNeeded);
+  if (v == valid && q.nComp() == NPr) return;
+  if (q.nComp() == NPr && v.size() == valid.size()) {
     // Same shape: shift every array to the new box (all of them are written before they
     // are read in a step, so their old values do not matter).
     const IntVect<D> s = v.lo() - valid.lo();
     valid = v;
     for (FArray<D>* f : {&q, &a, &chi, &U0}) f->rebox(shift(f->box(), s));
     for (int d = 0; d < D; ++d)
-      for (FArray<D>* f : {&qm[d], &qp[d], &fPred[d], &fFinal[d]}) f->rebox(shift(f->box(), s));
+      for (FArray<D>* f : {&qm[d], &qp[d], &fPred[d]}) f->rebox(shift(f->box(), s));
     if (D == 3)
       for (auto& f : fSec) f.rebox(shift(f.box(), s));
     return;
@@ -54,150 +72,291 @@ void CTUWorkspace<D, Physics>::define(const Box<D>& v) {
   valid = v;
   const Box<D> g = grow(v, Physics::kGhost);
   const Box<D> c1 = grow(v, 1);
-  q.define(g, Physics::kNumPrim);
-  a.define(g, Physics::kNumAux);
+  q.define(g, NPr);
+  a.define(g, std::max(Physics::kNumAux, 1));
   chi.define(c1, 1, 1.0);
-  U0.define(v, Physics::kNumCons);
+  U0.define(v, NCo);
   for (int d = 0; d < D; ++d) {
-    qm[d].define(c1, Physics::kNumPrim);
-    qp[d].define(c1, Physics::kNumPrim);
-    fPred[d].define(detail::faceBox(c1, d), Physics::kNumCons);
-    fFinal[d].define(detail::faceBox(v, d), Physics::kNumCons);
+    qm[d].define(c1, NPr);
+    qp[d].define(c1, NPr);
+    fPred[d].define(surroundingNodes(c1, d), NCo);
   }
   if (D == 3)
     for (int d = 0; d < 3; ++d)
       for (int e = 0; e < 3; ++e)
-        if (e != d) fSec[detail::pairIndex(d, e)].define(detail::faceBox(c1, d), Physics::kNumCons);
+        if (e != d) fSec[detail::pairIndex(d, e)].define(surroundingNodes(c1, d), NCo);
 }
 
 template <int D, class Physics>
-void UnsplitGodunov<D, Physics>::correctedFluxes(int d, const Box<D>& faces, int e, int f, Real ce, Real cf,
-                                                 const FArray<D>* Fe, const FArray<D>* Ff, FArray<D>& out) {
-  constexpr int NP = Physics::kNumPrim, NA = Physics::kNumAux, NC = Physics::kNumCons;
-  const auto qm = ws_.qm[d].view(), qp = ws_.qp[d].view(), a = ws_.a.view();
-  const auto fe = Fe ? Fe->view() : ConstView{}, ff = Ff ? Ff->view() : ConstView{};
-  const auto F = out.view();
+  requires GodunovPhysics<Physics, D>
+void UnsplitGodunov<D, Physics>::primitivesAndTrace(const Box<D>& valid, ConstView U, const std::array<Real, D>& dx,
+                                                    Real dt, const CellMasks& masks, ConstView carried,
+                                                    bool allDirections, int onlyDir) {
+  Stopwatch sw;
+  const Box<D> g = grow(valid, Physics::kGhost);
+  const Box<D> c1 = grow(valid, 1);
+  const View q = ws_.q.view(), a = ws_.a.view();
+  // Step 1. Primitives and auxiliaries on the ghosted box: everywhere, or on the runs of
+  // present cells of each row, with the placeholder state in absent cells.
+  if (!masks.present.p) {
+    phys_.template primitives<D>(g, U, q, a);
+  } else {
+    CESF_REQUIRE(masks.present.contains(g.lo(0), D > 1 ? g.lo(1) : 0, D > 2 ? g.lo(2) : 0) &&
+                     masks.present.contains(g.hi(0), D > 1 ? g.hi(1) : 0, D > 2 ? g.hi(2) : 0),
+                 "UnsplitGodunov: the presence mask must cover the box grown by kGhost");
+    Real qh[NP], ah[NA > 0 ? NA : 1];
+    phys_.placeholder(qh, ah);
+    int lo[3], hi[3];
+    boxBounds3(g, lo, hi);
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0];) {
+          const bool on = masks.present(i, j, k) != 0;
+          int e = i;
+          while (e + 1 <= hi[0] && (masks.present(e + 1, j, k) != 0) == on) ++e;
+          if (on) {
+            const Box<D> run(IntVect<D>::fromIJK(i, j, k), IntVect<D>::fromIJK(e, j, k));
+            phys_.template primitives<D>(run, U, q, a);
+          } else {
+            for (int c = i; c <= e; ++c) {
+              for (int n = 0; n < NP; ++n) q(c, j, k, n) = qh[n];
+              for (int n = 0; n < NA; ++n) a(c, j, k, n) = ah[n];
+            }
+          }
+          i = e + 1;
+        }
+  }
+  // Step 2. The flattening coefficient χ on the cells that are traced (eqs. 74–78).
+  phys_.template flattening<D>(c1, q, a, ws_.chi.view());
+  timers_.primitives += sw.lap();
+  // Step 3. Traced face states of every direction on the cells of valid grown by one
+  // (eqs. 64–90): the q_L, q_R of eq. (54).
+  for (int d = 0; d < D; ++d)
+    if (allDirections || d == onlyDir)
+      phys_.template trace<D>(d, c1, dt, dx[d], q, a, ws_.chi.view(), carried, ws_.qm[d].view(), ws_.qp[d].view());
+  // Step 4. First order where asked: every face state of the cell is the cell value.
+  if (masks.firstOrder.p) {
+    forEachCell(c1, [&](int i, int j, int k) {
+      if (masks.firstOrder(i, j, k) == 0) return;
+      for (int d = 0; d < D; ++d) {
+        if (!(allDirections || d == onlyDir)) continue;
+        const View qm = ws_.qm[d].view(), qp = ws_.qp[d].view();
+        for (int n = 0; n < NP; ++n) qm(i, j, k, n) = qp(i, j, k, n) = q(i, j, k, n);
+      }
+    });
+  }
+  timers_.tracing += sw.lap();
+}
+
+template <int D, class Physics>
+  requires GodunovPhysics<Physics, D>
+void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int f, Real ce, Real cf,
+                                          const FArray<D>* Fe, const FArray<D>* Ff, FArray<D>& out,
+                                          const CellMasks& masks) {
+  using detail::rowAt;
+  const ConstView qm = ws_.qm[d].constView(), qp = ws_.qp[d].constView(), a = ws_.a.constView();
+  const ConstView fe = Fe ? Fe->constView() : ConstView{}, ff = Ff ? Ff->constView() : ConstView{};
+  const View F = out.view();
   const int sd[3] = {d == 0, d == 1, d == 2};
   const int se[3] = {e == 0, e == 1, e == 2};
   const int sf[3] = {f == 0, f == 1, f == 2};
-  // The traced state of cell (i, j, k) from `qs`, corrected by the transverse flux
-  // differences of that cell (eqs. 56, 58), back in primitives (eqs. 59–62).
-  auto state = [&](const ConstView& qs, int i, int j, int k, Real* qo, Real* ao) {
-    Real qi[NP], dU[NC];
-    for (int n = 0; n < NP; ++n) qi[n] = qs(i, j, k, n);
-    for (int n = 0; n < NA; ++n) ao[n] = a(i, j, k, n);
-    if (!Fe) {
-      for (int n = 0; n < NP; ++n) qo[n] = qi[n];
-      return;
-    }
-    for (int n = 0; n < NC; ++n) {
-      dU[n] = -ce * (fe(i + se[0], j + se[1], k + se[2], n) - fe(i, j, k, n));
-      if (Ff) dU[n] -= cf * (ff(i + sf[0], j + sf[1], k + sf[2], n) - ff(i, j, k, n));
-    }
-    phys_.correct(qi, ao, dU, qo);
-  };
-  forEachCell(faces, [&](int i, int j, int k) {
-    Real qL[NP], qR[NP], aL[NA], aR[NA], Fl[NC];
-    state(qp, i - sd[0], j - sd[1], k - sd[2], qL, aL);
-    state(qm, i, j, k, qR, aR);
-    phys_.flux(d, qL, aL, qR, aR, Fl);
-    for (int n = 0; n < NC; ++n) F(i, j, k, n) = Fl[n];
-  });
-}
-
-template <int D, class Physics>
-void UnsplitGodunov<D, Physics>::saveAndUpdate(const Box<D>& valid, View U, int d0, int d1,
-                                               const std::array<Real, D>& dx, Real dt) {
-  constexpr int NC = Physics::kNumCons;
-  const auto u0 = ws_.U0.view();
-  forEachCell(valid, [&](int i, int j, int k) {
-    for (int n = 0; n < NC; ++n) u0(i, j, k, n) = U(i, j, k, n);
-  });
-  // Eq. (53): U -= Δt/Δx_d (F_{hi} − F_{lo}) for the directions [d0, d1).
-  for (int d = d0; d < d1; ++d) {
-    const auto F = ws_.fFinal[d].constView();
-    const Real c = dt / dx[d];
-    const int s[3] = {d == 0, d == 1, d == 2};
-    for (int n = 0; n < NC; ++n)
-      forEachCell(valid, [&](int i, int j, int k) {
-        U(i, j, k, n) -= c * (F(i + s[0], j + s[1], k + s[2], n) - F(i, j, k, n));
-      });
+  int lo[3], hi[3];
+  boxBounds3(faces, lo, hi);
+  const int n = hi[0] - lo[0] + 1;
+  if (n <= 0) return;
+  CESF_REQUIRE(n <= ws_.rowLen, "UnsplitGodunov: a face row is longer than the workspace rows");
+  // Row scratch: corrected left and right states, and the conserved increments.
+  Real* base = ws_.rows.data();
+  RowsOut<NP> cL, cR;
+  RowsOut<NC> dU;
+  for (int m = 0; m < NP; ++m) {
+    cL[m] = base + m * ws_.rowLen;
+    cR[m] = base + (NP + m) * ws_.rowLen;
   }
+  for (int m = 0; m < NC; ++m) dU[m] = base + (2 * NP + m) * ws_.rowLen;
+  RowsIn<NC> dUin;
+  for (int m = 0; m < NC; ++m) dUin[m] = dU[m];
+
+  // The conserved increment of the cells of a row starting at (i0, j, k) (eqs. 56, 58):
+  // dU = −ce (Fe(c + e_e) − Fe(c)) − cf (Ff(c + e_f) − Ff(c)), then the corrected states.
+  auto correctRow = [&](const RowsIn<NP>& qs, const RowsIn<NA>& as, int i0, int j, int k, const RowsOut<NP>& qo) {
+    for (int m = 0; m < NC; ++m) {
+      const Real* __restrict eh = rowAt(fe, i0 + se[0], j + se[1], k + se[2], m);
+      const Real* __restrict el = rowAt(fe, i0, j, k, m);
+      Real* __restrict du = dU[m];
+      for (int i = 0; i < n; ++i) du[i] = -ce * (eh[i] - el[i]);
+      if (Ff) {
+        const Real* __restrict fh = rowAt(ff, i0 + sf[0], j + sf[1], k + sf[2], m);
+        const Real* __restrict fl = rowAt(ff, i0, j, k, m);
+        for (int i = 0; i < n; ++i) du[i] -= cf * (fh[i] - fl[i]);
+      }
+    }
+    phys_.correctRow(d, n, qs, as, dUin, qo);
+  };
+
+  Stopwatch sw;
+  double& solveTimer = Fe ? timers_.finalSolves : timers_.predictorSolves;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      // Step 1. The rows of the left cells (shifted by −e_d) and of the right cells.
+      const int il = lo[0] - sd[0], jl = j - sd[1], kl = k - sd[2];
+      RowsIn<NP> qL, qR;
+      RowsIn<NA> aL, aR;
+      for (int m = 0; m < NP; ++m) {
+        qL[m] = rowAt(qp, il, jl, kl, m);
+        qR[m] = rowAt(qm, lo[0], j, k, m);
+      }
+      for (int m = 0; m < NA; ++m) {
+        aL[m] = rowAt(a, il, jl, kl, m);
+        aR[m] = rowAt(a, lo[0], j, k, m);
+      }
+      RowsOut<NC> Fr;
+      for (int m = 0; m < NC; ++m) Fr[m] = rowAt(F, lo[0], j, k, m);
+      // Step 2. The transverse corrections of both sides, when this pass has them.
+      if (Fe) {
+        sw.lap();
+        correctRow(qL, aL, il, jl, kl, cL);
+        correctRow(qR, aR, lo[0], j, k, cR);
+        for (int m = 0; m < NP; ++m) {
+          qL[m] = cL[m];
+          qR[m] = cR[m];
+        }
+        timers_.corrections += sw.lap();
+      } else {
+        sw.lap();
+      }
+      // Step 3. The Riemann solves of the row (eqs. 54, 55, 57).
+      phys_.fluxRow(d, n, qL, aL, qR, aR, Fr);
+      // Step 4. No flux through a face with an absent side.
+      if (masks.present.p)
+        for (int i = 0; i < n; ++i)
+          if (masks.present(lo[0] + i - sd[0], jl, kl) == 0 || masks.present(lo[0] + i, j, k) == 0)
+            for (int m = 0; m < NC; ++m) Fr[m][i] = 0;
+      solveTimer += sw.lap();
+    }
 }
 
 template <int D, class Physics>
-void UnsplitGodunov<D, Physics>::advanceBox(const Box<D>& valid, View U, const std::array<Real, D>& dx, Real dt) {
-  using detail::faceBox;
+  requires GodunovPhysics<Physics, D>
+void UnsplitGodunov<D, Physics>::computeFluxes(const Box<D>& valid, ConstView U, const std::array<Real, D>& dx,
+                                               Real dt, BoxFluxes<D>& F, const CellMasks& masks, ConstView carried) {
   using detail::growExcept;
   using detail::pairIndex;
   ws_.define(valid);
-  dx_ = dx;
-  dt_ = dt;
-  const Box<D> c1 = grow(valid, 1);
-  // Step 1. Primitives and EOS auxiliaries on the ghosted box; flattening (eqs. 74–78).
-  phys_.template primitives<D>(grow(valid, Physics::kGhost), U, ws_.q.view(), ws_.a.view());
-  phys_.template flattening<D>(c1, ws_.q.view(), ws_.a.view(), ws_.chi.view());
-  // Step 2. Traced face states of every direction on the cells of valid grown by one
-  // (eqs. 64–90): the q_L, q_R of eq. (54).
-  for (int d = 0; d < D; ++d)
-    phys_.template trace<D>(d, c1, dt, dx[d], ws_.q.view(), ws_.a.view(), ws_.chi.view(), ws_.qm[d].view(),
-                            ws_.qp[d].view());
+  F.define(valid, NC);
+  // Steps 1–4. Primitives, flattening, the traced states of every direction.
+  primitivesAndTrace(valid, U, dx, dt, masks, carried, true, 0);
   if (D == 1) {
     // One direction: the predictor flux is the flux of eq. (53).
-    correctedFluxes(0, faceBox(valid, 0), 0, 0, 0, 0, nullptr, nullptr, ws_.fFinal[0]);
-  } else {
-    // Step 3. Predictor fluxes F̃^d (eq. 54) on the d-faces of valid grown by one in
-    // the transverse directions.
-    for (int d = 0; d < D; ++d)
-      correctedFluxes(d, faceBox(growExcept(valid, d), d), d, d, 0, 0, nullptr, nullptr, ws_.fPred[d]);
-    if (D == 2) {
-      // Step 4 (2D). Final fluxes: states corrected by the other direction's predictor
-      // flux with Δt/(2Δ) (eq. 58 with one transverse direction).
-      for (int d = 0; d < 2; ++d) {
-        const int e = 1 - d;
-        correctedFluxes(d, faceBox(valid, d), e, e, dt / (2 * dx[e]), 0, &ws_.fPred[e], nullptr, ws_.fFinal[d]);
-      }
-    } else {
-      // Step 4 (3D). Six secondary fluxes F̃^{d|e} (eqs. 55–56): d-states corrected by the
-      // e predictor with Δt/(3Δe), on d-faces of valid grown by one in the third direction.
-      for (int d = 0; d < D; ++d)
-        for (int e = 0; e < D; ++e) {
-          if (e == d) continue;
-          const int f = 3 - d - e;
-          Box<D> b = valid;
-          b.grow(f, 1);
-          correctedFluxes(d, faceBox(b, d), e, e, dt / (3 * dx[e]), 0, &ws_.fPred[e], nullptr,
-                          ws_.fSec[pairIndex(d, e)]);
-        }
-      // Step 5 (3D). Corner-coupled final fluxes (eqs. 57–58): d-states corrected by
-      // F̃^{e|f} and F̃^{f|e} with Δt/(2Δ).
-      for (int d = 0; d < D; ++d) {
-        const int e = (d + 1) % 3, f = (d + 2) % 3;
-        correctedFluxes(d, faceBox(valid, d), e, f, dt / (2 * dx[e]), dt / (2 * dx[f]), &ws_.fSec[pairIndex(e, f)],
-                        &ws_.fSec[pairIndex(f, e)], ws_.fFinal[d]);
-      }
-    }
+    facePass(0, surroundingNodes(valid, 0), 0, 0, 0, 0, nullptr, nullptr, F.f[0], masks);
+    return;
   }
-  // Step 6. The conservative update of eq. (63a) (no sources yet), keeping Uⁿ for eq. (63c).
-  saveAndUpdate(valid, U, 0, D, dx, dt);
-  // Step 7. Time-centred sources, eqs. (63b)–(63d).
-  phys_.template sources<D>(valid, ws_.U0.constView(), U, dt);
+  // Step 5. Predictor fluxes F̃^d (eq. 54) on the d-faces of valid grown by one in the
+  // transverse directions.
+  for (int d = 0; d < D; ++d)
+    facePass(d, surroundingNodes(growExcept(valid, d), d), d, d, 0, 0, nullptr, nullptr, ws_.fPred[d], masks);
+  if (D == 2) {
+    // Step 6 (2D). Final fluxes: states corrected by the other direction's predictor
+    // flux with Δt/(2Δ) (eq. 58 with one transverse direction).
+    for (int d = 0; d < 2; ++d) {
+      const int e = 1 - d;
+      facePass(d, surroundingNodes(valid, d), e, e, dt / (2 * dx[e]), 0, &ws_.fPred[e], nullptr, F.f[d], masks);
+    }
+    return;
+  }
+  // Step 6 (3D). Six secondary fluxes F̃^{d|e} (eqs. 55–56): d-states corrected by the
+  // e predictor with Δt/(3Δe), on d-faces of valid grown by one in the third direction.
+  for (int d = 0; d < D; ++d)
+    for (int e = 0; e < D; ++e) {
+      if (e == d) continue;
+      const int f = 3 - d - e;
+      Box<D> b = valid;
+      b.grow(f, 1);
+      facePass(d, surroundingNodes(b, d), e, e, dt / (3 * dx[e]), 0, &ws_.fPred[e], nullptr,
+               ws_.fSec[pairIndex(d, e)], masks);
+    }
+  // Step 7 (3D). Corner-coupled final fluxes (eqs. 57–58): d-states corrected by
+  // F̃^{e|f} and F̃^{f|e} with Δt/(2Δ).
+  for (int d = 0; d < D; ++d) {
+    const int e = (d + 1) % 3, f = (d + 2) % 3;
+    facePass(d, surroundingNodes(valid, d), e, f, dt / (2 * dx[e]), dt / (2 * dx[f]), &ws_.fSec[pairIndex(e, f)],
+             &ws_.fSec[pairIndex(f, e)], F.f[d], masks);
+  }
 }
 
 template <int D, class Physics>
+  requires GodunovPhysics<Physics, D>
+void UnsplitGodunov<D, Physics>::update(const Box<D>& valid, View U, const BoxFluxes<D>& F,
+                                        const std::array<Real, D>& dx, Real dt) {
+  Stopwatch sw;
+  int lo[3], hi[3];
+  boxBounds3(valid, lo, hi);
+  const int n = hi[0] - lo[0] + 1;
+  // Eq. (53): U −= Δt/Δx_d (F_{hi} − F_{lo}), direction after direction.
+  for (int d = 0; d < D; ++d) {
+    const ConstView f = F.f[d].constView();
+    CESF_REQUIRE(f.contains(lo[0], lo[1], lo[2]) && f.contains(hi[0] + (d == 0), hi[1] + (d == 1), hi[2] + (d == 2)),
+                 "UnsplitGodunov::update: the fluxes must cover the faces of the box");
+    const Real c = dt / dx[d];
+    const int s[3] = {d == 0, d == 1, d == 2};
+    for (int m = 0; m < NC; ++m)
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j) {
+          Real* __restrict u = detail::rowAt(U, lo[0], j, k, m);
+          const Real* __restrict fl = detail::rowAt(f, lo[0], j, k, m);
+          const Real* __restrict fh = detail::rowAt(f, lo[0] + s[0], j + s[1], k + s[2], m);
+          for (int i = 0; i < n; ++i) u[i] -= c * (fh[i] - fl[i]);
+        }
+  }
+  timers_.update += sw.lap();
+}
+
+template <int D, class Physics>
+  requires GodunovPhysics<Physics, D>
+void UnsplitGodunov<D, Physics>::sources(const Box<D>& valid, ConstView U0, View U1, Real dt, View carried) {
+  Stopwatch sw;
+  phys_.template sources<D>(valid, U0, U1, dt, carried);
+  timers_.sources += sw.lap();
+}
+
+template <int D, class Physics>
+  requires GodunovPhysics<Physics, D>
+void UnsplitGodunov<D, Physics>::advanceBox(const Box<D>& valid, View U, const std::array<Real, D>& dx, Real dt,
+                                            View carried) {
+  // Part 1. The face fluxes (eqs. 54–58).
+  computeFluxes(valid, U, dx, dt, fluxes_, CellMasks{}, carried);
+  // Part 2. Uⁿ kept for eq. (63c), then the conservative update of eq. (53).
+  const View u0 = ws_.U0.view();
+  forEachCell(valid, [&](int i, int j, int k) {
+    for (int m = 0; m < NC; ++m) u0(i, j, k, m) = U(i, j, k, m);
+  });
+  update(valid, U, fluxes_, dx, dt);
+  // Part 3. Time-centred sources, eqs. (63b)–(63d).
+  sources(valid, ws_.U0.constView(), U, dt, carried);
+}
+
+template <int D, class Physics>
+  requires GodunovPhysics<Physics, D>
 void UnsplitGodunov<D, Physics>::sweepBox(int d, const Box<D>& valid, View U, const std::array<Real, D>& dx, Real dt,
-                                          bool sources) {
+                                          bool withSources, View carried) {
   ws_.define(valid);
-  const Box<D> c1 = grow(valid, 1);
+  fluxes_.define(valid, NC);
   // Step 1. Primitives, flattening and the tracing of direction d only.
-  phys_.template primitives<D>(grow(valid, Physics::kGhost), U, ws_.q.view(), ws_.a.view());
-  phys_.template flattening<D>(c1, ws_.q.view(), ws_.a.view(), ws_.chi.view());
-  phys_.template trace<D>(d, c1, dt, dx[d], ws_.q.view(), ws_.a.view(), ws_.chi.view(), ws_.qm[d].view(),
-                          ws_.qp[d].view());
+  primitivesAndTrace(valid, U, dx, dt, CellMasks{}, carried, false, d);
   // Step 2. The d-fluxes of valid and the one-direction update.
-  correctedFluxes(d, detail::faceBox(valid, d), d, d, 0, 0, nullptr, nullptr, ws_.fFinal[d]);
-  saveAndUpdate(valid, U, d, d + 1, dx, dt);
-  if (sources) phys_.template sources<D>(valid, ws_.U0.constView(), U, dt);
+  facePass(d, surroundingNodes(valid, d), d, d, 0, 0, nullptr, nullptr, fluxes_.f[d], CellMasks{});
+  const View u0 = ws_.U0.view();
+  forEachCell(valid, [&](int i, int j, int k) {
+    for (int m = 0; m < NC; ++m) u0(i, j, k, m) = U(i, j, k, m);
+  });
+  Stopwatch sw;
+  const ConstView f = fluxes_.f[d].constView();
+  const Real c = dt / dx[d];
+  const int s[3] = {d == 0, d == 1, d == 2};
+  for (int m = 0; m < NC; ++m)
+    forEachCell(valid, [&](int i, int j, int k) { U(i, j, k, m) -= c * (f(i + s[0], j + s[1], k + s[2], m) - f(i, j, k, m)); });
+  timers_.update += sw.lap();
+  if (withSources) sources(valid, ws_.U0.constView(), U, dt, carried);
 }
 
 }  // namespace cesf::hydro
