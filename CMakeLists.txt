@@ -12,8 +12,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CESF_WERROR "Treat warnings as errors" OFF)
 option(CESF_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+option(CESF_NATIVE "Compile for the building machine's processor (-march=native: wider SIMD)" ON)
 
 add_compile_options(-Wall -Wextra)
+# No code reads errno or floating-point exception flags: without errno, sqrt is one
+# instruction (no library call for a negative argument); without trapping math, the
+# compiler may evaluate both arms of a select (if-conversion), so the row kernels' loops
+# vectorize. Neither changes a result (no -ffast-math: the arithmetic stays IEEE).
+add_compile_options(-fno-math-errno -fno-trapping-math)
+# -march=native widens the SIMD lanes of the row kernels (4 doubles with AVX2). Fused
+# multiply-adds stay off, so that a native build gives bit for bit the results of a
+# portable one (CESF_NATIVE=OFF).
+add_compile_options(-ffp-contract=off)
+if(CESF_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(CESF_WERROR)
   add_compile_options(-Werror)
 endif()

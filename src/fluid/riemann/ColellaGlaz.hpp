@@ -51,6 +51,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <experimental/simd>
+#include <utility>
 
 #include "fluid/riemann/RiemannCommon.hpp"
 
@@ -213,6 +215,142 @@ inline FaceFlux colellaGlazFlux(const FaceState& L, const FaceState& R) {
   F.un = us;
   F.p = ps;
   return F;
+}
+
+namespace cg {
+
+namespace stdx = std::experimental;
+
+/// The lanes of V where m holds take a, the others b.
+template <class V>
+inline V select(const typename V::mask_type& m, const V& a, const V& b) {
+  V r = b;
+  stdx::where(m, r) = a;
+  return r;
+}
+
+/// The entries [i, i + V::size()) of a row.
+template <class V>
+inline V load(const Real* p, int i) {
+  return V(p + i, stdx::element_aligned);
+}
+
+/// Step 2 of colellaGlazRow for the V::size() faces at i: the side constants (cg::side),
+/// the acoustic estimate and the first Newton iterate (cg::solveStar, it = 1), each
+/// expression as written there, branches as selects.
+template <class V>
+inline void firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, Real* const* out) {
+  const V lrho = load<V>(L.rho, i), lu = load<V>(L.un, i), lp = load<V>(L.p, i), lks = load<V>(L.ks, i);
+  const V rrho = load<V>(R.rho, i), ru = load<V>(R.un, i), rp = load<V>(R.p, i), rks = load<V>(R.ks, i);
+  const V ltau = 1 / lrho, rtau = 1 / rrho;
+  const V lC2 = lrho * lks, rC2 = rrho * rks;
+  const V lC = stdx::sqrt(lC2), rC = stdx::sqrt(rC2);
+  const V lgam = 1 + lks / (load<V>(L.rhoe, i) + lp), rgam = 1 + rks / (load<V>(R.rhoe, i) + rp);
+  const V lb = 0.5 * lrho * (lgam + 1), rb = 0.5 * rrho * (rgam + 1);
+  const V lw2min = 0.5 * lrho * (lgam - 1) * lp, rw2min = 0.5 * rrho * (rgam - 1) * rp;
+  const V pfloor = 1e-12 * (lp + rp + lks + rks);  // pressureFloor
+  V p = (rC * lp + lC * rp + (lC * rC) * (lu - ru)) / (lC + rC);
+  p = select<V>(p > pfloor, p, pfloor);
+  const V w2Lraw = lC2 + lb * (p - lp), w2Rraw = rC2 + rb * (p - rp);
+  const auto fL = !(w2Lraw >= lw2min), fR = !(w2Rraw >= rw2min);
+  const V w2L = select<V>(fL, lw2min, w2Lraw), w2R = select<V>(fR, rw2min, w2Rraw);
+  const V qL = 1 / w2L, qR = 1 / w2R;
+  const V iwL = stdx::sqrt(qL), iwR = stdx::sqrt(qR);
+  const V uL = lu - (p - lp) * iwL;
+  const V uR = ru + (p - rp) * iwR;
+  const V izL = select<V>(fL, iwL, 0.5 * iwL * (1 + lC2 * qL));
+  const V izR = select<V>(fR, iwR, 0.5 * iwR * (1 + rC2 * qR));
+  const V g = uR - uL;
+  V pNew = p - g / (izL + izR);
+  pNew = select<V>(!(pNew >= 0.01 * p), 0.01 * p, pNew);
+  pNew = select<V>(pNew < pfloor, pfloor, pNew);
+  const V dp = pNew - p;
+  const V conv = select<V>(dp * dp <= kColellaGlazTolerance * pNew * pNew, V(1), V(0));
+  const V us = 0.5 * ((uL - dp * izL) + (uR + dp * izR));
+  for (const auto& [k, v] : {std::pair{0, pNew}, {1, us}, {2, conv}, {3, ltau}, {4, rtau}, {5, lC}, {6, rC},
+                             {7, lgam}, {8, rgam}})
+    v.copy_to(out[k] + i, stdx::element_aligned);
+}
+
+/// Step 4 of colellaGlazRow for the V::size() faces at i: the state at ξ = 0 of the
+/// upwind side's wave and its flux (colellaGlazFlux, Steps 4–6, branches as selects).
+template <class V>
+inline void sampleAndFlux(int i, const FaceStateRows& L, const FaceStateRows& R, const Real* const* st,
+                          const FaceFluxRows& F) {
+  const V pst = load<V>(st[0], i), ust = load<V>(st[1], i);
+  const auto fromLeft = ust >= 0;
+  auto pick = [&](const Real* a, const Real* b) { return select<V>(fromLeft, load<V>(a, i), load<V>(b, i)); };
+  const V rho = pick(L.rho, R.rho), u = pick(L.un, R.un), p = pick(L.p, R.p), rhoe = pick(L.rhoe, R.rhoe);
+  const V ks = pick(L.ks, R.ks), ut1 = pick(L.ut1, R.ut1), ut2 = pick(L.ut2, R.ut2), Q = pick(L.Q, R.Q);
+  const V tau = pick(st[3], st[4]), C = pick(st[5], st[6]), gam = pick(st[7], st[8]);
+  const V C2 = rho * ks, b = 0.5 * rho * (gam + 1), w2min = 0.5 * rho * (gam - 1) * p;
+  const V sg = select<V>(fromLeft, V(-1), V(1));
+  const V dp = pst - p;
+  const V w2raw = C2 + b * (pst - p);
+  const V w2 = select<V>(!(w2raw >= w2min), w2min, w2raw);
+  const V inv = 1 / (w2 * tau - dp);
+  const V rhoStar = w2 * inv;
+  const V rhoeStar = rhoStar * rhoe * tau + 0.5 * (pst + p) * (dp * inv);
+  const V su = sg * u;
+  const V shock = select<V>((su >= 0) || (w2 * (tau * tau) > u * u), V(1), V(0));
+  const V aHead = su + C * tau;
+  const V sus = sg * ust;
+  const V cs2rho = ks + gam * dp;
+  const V cs2pos = select<V>(cs2rho < 0, V(0), cs2rho);  // std::max(cs2rho, 0)
+  const V fan = aHead / (aHead - (sus + stdx::sqrt(cs2pos / rhoStar)));
+  const V rare =
+      select<V>(aHead <= 0, V(0), select<V>((sus >= 0) || (cs2rho >= (ust * ust) * rhoStar), V(1), fan));
+  const V frac = select<V>(dp > 0, shock, rare);
+  const auto f0 = frac == 0, f1 = frac == 1;
+  const V rf = select<V>(f0, rho, select<V>(f1, rhoStar, rho + frac * (rhoStar - rho)));
+  const V uf = select<V>(f0, u, select<V>(f1, ust, u + frac * (ust - u)));
+  const V pf = select<V>(f0, p, select<V>(f1, pst, p + frac * dp));
+  const V ref = select<V>(f0, rhoe, select<V>(f1, rhoeStar, rhoe + frac * (rhoeStar - rhoe)));
+  // physicalFlux (RiemannCommon.hpp), eq. (91) in the face frame.
+  const V m = rf * uf;
+  const V rhoE = ref + 0.5 * rf * (uf * uf + ut1 * ut1 + ut2 * ut2) + rf * Q;
+  m.copy_to(F.f[URHO] + i, stdx::element_aligned);
+  V(m * uf + pf).copy_to(F.f[UMX] + i, stdx::element_aligned);
+  V(m * ut1).copy_to(F.f[UMY] + i, stdx::element_aligned);
+  V(m * ut2).copy_to(F.f[UMZ] + i, stdx::element_aligned);
+  V(uf * (rhoE + pf)).copy_to(F.f[UENER] + i, stdx::element_aligned);
+  V(m * Q).copy_to(F.f[URHOQ] + i, stdx::element_aligned);
+}
+
+}  // namespace cg
+
+/// The Colella–Glaz fluxes of a row of n faces: the same solver as colellaGlazFlux,
+/// bit for bit (the same IEEE operations in the same order), several faces at a time in
+/// SIMD lanes (std::experimental::simd; the row's tail one face at a time). Step 2, the
+/// side constants and the first Newton iterate of every face (a smooth face converges
+/// there, see the file comment); Step 3, the scalar iteration from the start for the
+/// faces that did not; Step 4, the sampling and the flux. `scratch` holds at least 9n
+/// reals. RunError naming both states of the first inadmissible face.
+inline void colellaGlazRow(int n, const FaceStateRows& L, const FaceStateRows& R, const FaceFluxRows& F,
+                           Real* scratch) {
+  using V = cg::stdx::native_simd<Real>;
+  using V1 = cg::stdx::fixed_size_simd<Real, 1>;
+  constexpr int w = static_cast<int>(V::size());
+  // Step 1. Validity of the whole row (one branch).
+  checkFaceRows("Colella-Glaz", n, L, R);
+  // Scratch rows: P*, u*, converged, then τ, C, γ̂ of each side.
+  Real* st[9];
+  for (int k = 0; k < 9; ++k) st[k] = scratch + k * n;
+  // Step 2. The first iterate.
+  int i = 0;
+  for (; i + w <= n; i += w) cg::firstIterate<V>(i, L, R, st);
+  for (; i < n; ++i) cg::firstIterate<V1>(i, L, R, st);
+  // Step 3. The faces that need more than one iterate: the scalar iteration.
+  for (i = 0; i < n; ++i)
+    if (st[2][i] == 0) [[unlikely]] {
+      const FaceState l = L.at(i), r = R.at(i);
+      const RiemannStar s = cg::solveStar(cg::side(l), cg::side(r), pressureFloor(l, r));
+      st[0][i] = s.p;
+      st[1][i] = s.u;
+    }
+  // Step 4. Sampling and flux.
+  for (i = 0; i + w <= n; i += w) cg::sampleAndFlux<V>(i, L, R, st, F);
+  for (; i < n; ++i) cg::sampleAndFlux<V1>(i, L, R, st, F);
 }
 
 }  // namespace cesf::fluid

@@ -65,6 +65,20 @@ inline bool admissible(const FaceState& s) {
                            static_cast<int>(s.ks > 0));
 }
 
+/// A row of n face states in the face frame, one pointer per field (SoA, unit stride):
+/// the row form of FaceState that the row solvers take.
+struct FaceStateRows {
+  const Real *rho, *un, *ut1, *ut2, *rhoe, *p, *Q, *ks;
+  /// Entry i as one FaceState.
+  FaceState at(int i) const { return {rho[i], un[i], ut1[i], ut2[i], rhoe[i], p[i], Q[i], ks[i]}; }
+};
+
+/// A row of n face-frame fluxes: f[m][i], m in the order of FaceFlux::f (mass, normal,
+/// tangential-1 and tangential-2 momentum, energy, ρQ).
+struct FaceFluxRows {
+  Real* f[kNumCons];
+};
+
 /// "rho=… un=… ut1=… ut2=… rhoe=… P=… Q=… ks=…", 17 significant digits.
 inline std::string describeFaceState(const FaceState& s) {
   char buf[320];
@@ -88,6 +102,15 @@ inline std::string describeFaceState(const FaceState& s) {
 inline void checkFaceStates(const char* solver, const FaceState& L, const FaceState& R) {
   if (!(admissible(L) & admissible(R))) [[unlikely]]
     throwInadmissibleFaceStates(solver, L, R);
+}
+
+/// The validity check of a row of faces: one pass, then the first bad face is reported
+/// with both of its states.
+inline void checkFaceRows(const char* solver, int n, const FaceStateRows& L, const FaceStateRows& R) {
+  int bad = 0;
+  for (int i = 0; i < n; ++i) bad |= static_cast<int>(!(admissible(L.at(i)) & admissible(R.at(i))));
+  if (bad) [[unlikely]]
+    for (int i = 0; i < n; ++i) checkFaceStates(solver, L.at(i), R.at(i));
 }
 
 /// The small positive floor of P* shared by the solvers: 10⁻¹² of the pressure scale
