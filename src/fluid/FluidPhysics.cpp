@@ -5,6 +5,8 @@
 #include "fluid/FluidPhysics.hpp"
 
 #include <cmath>
+#include <experimental/simd>
+#include <vector>
 
 namespace cesf::fluid {
 
@@ -40,13 +42,15 @@ void FluidPhysics::placeholder(Real* q, Real* a) const {
   a[AKS] = rho * c2;
   a[APE] = eos_->pE(rho, e);
   a[APRE] = eos_->pRhoE(rho, e);
-  a[AG1] = rho * c2 / p;
+  a[AKP] = eos_->bulkModulusPressureDerivative(rho, e);
+  a[AK0] = rho * c2 - a[AKP] * p;
 }
 
 namespace {
 
 /// The corrected traced state of one cell (eqs. 56, 58, 59–62); see FluidPhysics::correct.
 inline void correctState(const FluidPhysics& phys, const Real* q, const Real* a, const Real* dU, Real* qo) {
+  const Real pMin = phys.eos().minPressure();
   Real U[kNumCons];
   phys.primToCons(q, U);
   for (int n = 0; n < kNumCons; ++n) U[n] += dU[n];
@@ -61,7 +65,7 @@ inline void correctState(const FluidPhysics& phys, const Real* q, const Real* a,
   // Eqs. (61)–(62): P' = P + P_𝓔 (𝓔' − 𝓔) + P_ρ𝓔 ((ρ𝓔)' − ρ𝓔), derivatives of the cell at tⁿ.
   const Real e0 = q[QREINT] / q[QRHO], e1 = rhoe * inv;
   const Real p = q[QPRES] + a[APE] * (e1 - e0) + a[APRE] * (rhoe - q[QREINT]);
-  if (!(p > 0) || !(rhoe > 0)) {
+  if (!(p > pMin) || !(rhoe > 0)) {
     for (int n = 0; n < kNumPrim; ++n) qo[n] = q[n];
     return;
   }
@@ -84,7 +88,7 @@ inline FaceState faceState(int d, int t1, int t2, const Real* q, const Real* a) 
   s.rhoe = q[QREINT];
   s.p = q[QPRES];
   s.Q = q[QQ];
-  s.ks = a[AG1] * q[QPRES];  // ρc² ≈ Γ₁ P at the traced pressure
+  s.ks = a[AK0] + a[AKP] * q[QPRES];  // ρc² at the traced pressure (FluidVars.hpp)
   return s;
 }
 
@@ -125,16 +129,54 @@ void FluidPhysics::correct(int /*d*/, const Real* q, const Real* a, const Real* 
   correctState(*this, q, a, dU, qo);
 }
 
+namespace {
+
+namespace stdx = std::experimental;
+
+/// correctState for the V::size() cells at i of a row, branches as selects (the same IEEE
+/// operations in the same order, so bit for bit the scalar result).
+template <class V>
+inline void correctLanes(int i, Real pMin, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& a,
+                         const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) {
+  auto ld = [i](const Real* p) { return V(p + i, stdx::element_aligned); };
+  const V r0 = ld(q[QRHO]), u0 = ld(q[QU]), v0 = ld(q[QV]), w0 = ld(q[QW]);
+  const V re0 = ld(q[QREINT]), p0 = ld(q[QPRES]), Q0 = ld(q[QQ]);
+  // primToCons, then U + dU.
+  const V rho = r0 + ld(dU[URHO]);
+  const V mx = r0 * u0 + ld(dU[UMX]), my = r0 * v0 + ld(dU[UMY]), mz = r0 * w0 + ld(dU[UMZ]);
+  const V E = (re0 + 0.5 * r0 * (u0 * u0 + v0 * v0 + w0 * w0) + r0 * Q0) + ld(dU[UENER]);
+  const V rQ = r0 * Q0 + ld(dU[URHOQ]);
+  const V inv = 1.0 / rho;
+  const V u = mx * inv, v = my * inv, w = mz * inv, Q = rQ * inv;
+  const V rhoe = E - 0.5 * rho * (u * u + v * v + w * w) - rQ;
+  // Eqs. (61)–(62).
+  const V e0 = re0 / r0, e1 = rhoe * inv;
+  const V p = p0 + ld(a[APE]) * (e1 - e0) + ld(a[APRE]) * (rhoe - re0);
+  const auto ok = (rho > 0) && (p > pMin) && (rhoe > 0);
+  auto out = [&](int m, V x, const V& keep) {
+    stdx::where(!ok, x) = keep;
+    x.copy_to(qOut[m] + i, stdx::element_aligned);
+  };
+  out(QRHO, rho, r0);
+  out(QU, u, u0);
+  out(QV, v, v0);
+  out(QW, w, w0);
+  out(QREINT, rhoe, re0);
+  out(QPRES, p, p0);
+  out(QQ, Q, Q0);
+}
+
+}  // namespace
+
 void FluidPhysics::correctRow(int /*d*/, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& a,
                               const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
-  for (int i = 0; i < n; ++i) {
-    Real qi[kNumPrim], ai[kNumAux], du[kNumCons], qo[kNumPrim];
-    for (int m = 0; m < kNumPrim; ++m) qi[m] = q[m][i];
-    for (int m = 0; m < kNumAux; ++m) ai[m] = a[m][i];
-    for (int m = 0; m < kNumCons; ++m) du[m] = dU[m][i];
-    correctState(*this, qi, ai, du, qo);
-    for (int m = 0; m < kNumPrim; ++m) qOut[m][i] = qo[m];
-  }
+  // correctState over the row, several cells at a time in SIMD lanes, the tail one by one.
+  using V = stdx::native_simd<Real>;
+  constexpr int w = static_cast<int>(V::size());
+  int i = 0;
+  const Real pMin = eos_->minPressure();
+  for (; i + w <= n; i += w) correctLanes<V>(i, pMin, q, a, dU, qOut);
+  for (; i < n; ++i) correctLanes<stdx::fixed_size_simd<Real, 1>>(i, pMin, q, a, dU, qOut);
 }
 
 void FluidPhysics::flux(int d, const Real* qL, const Real* aL, const Real* qR, const Real* aR, Real* F) const {
@@ -147,10 +189,25 @@ void FluidPhysics::flux(int d, const Real* qL, const Real* aL, const Real* qR, c
 void FluidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
                            const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
                            const hydro::RowsOut<kNumCons>& F) const {
-  // The solver is chosen here, once per row; each branch inlines its solver in the loop.
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
   switch (opt_.riemann) {
-    case RiemannSolver::ColellaGlaz:
-      return fluxRowWith(d, n, qL, aL, qR, aR, F, [](const FaceState& l, const FaceState& r) { return colellaGlazFlux(l, r); });
+    case RiemannSolver::ColellaGlaz: {
+      // The row solver reads the traced rows in place: the face frame is a choice of
+      // which velocity row is normal; only ρc² of each state is formed (scratch rows).
+      thread_local std::vector<Real> buf;
+      if (buf.size() < std::size_t(11) * n) buf.resize(std::size_t(11) * n);
+      Real* __restrict ksL = buf.data();
+      Real* __restrict ksR = ksL + n;
+      for (int i = 0; i < n; ++i) {
+        ksL[i] = aL[AK0][i] + aL[AKP][i] * qL[QPRES][i];  // ρc² at the traced pressure
+        ksR[i] = aR[AK0][i] + aR[AKP][i] * qR[QPRES][i];
+      }
+      const FaceStateRows l{qL[QRHO], qL[QU + d], qL[QU + t1], qL[QU + t2], qL[QREINT], qL[QPRES], qL[QQ], ksL};
+      const FaceStateRows r{qR[QRHO], qR[QU + d], qR[QU + t1], qR[QU + t2], qR[QREINT], qR[QPRES], qR[QQ], ksR};
+      const FaceFluxRows f{{F[URHO], F[UMX + d], F[UMX + t1], F[UMX + t2], F[UENER], F[URHOQ]}};
+      return colellaGlazRow(n, l, r, f, ksR + n);
+    }
+    // The other solvers run face by face, each inlined in its loop.
     case RiemannSolver::HLLC:
       return fluxRowWith(d, n, qL, aL, qR, aR, F, [](const FaceState& l, const FaceState& r) { return hllcFlux(l, r); });
     case RiemannSolver::Exact:

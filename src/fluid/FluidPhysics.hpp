@@ -52,7 +52,7 @@ class FluidPhysics {
   const FluidOptions& options() const { return opt_; }
   const materials::FluidEos& eos() const { return *eos_; }
 
-  /// q and the auxiliaries (c, ρc², P_𝓔, P_ρ𝓔, Γ₁) on `cells` from U, with
+  /// q and the auxiliaries (c, ρc², P_𝓔, P_ρ𝓔, and K_S's linear model in P) on `cells` from U, with
   /// 𝓔 = E − ½v·v − Q (eq. 92). RunError naming the cell and its state when ρ ≤ 0,
   /// a value is not finite, or 𝓔 is outside the EOS.
   template <int D>
@@ -70,8 +70,9 @@ class FluidPhysics {
   /// The traced state q of a cell (auxiliaries a of that cell at tⁿ) after the conserved
   /// increment dU (eqs. 56, 58): ρ, v, Q from U + dU, and the pressure by the update
   /// P' = P + P_𝓔 Δ𝓔 + P_ρ𝓔 Δ(ρ𝓔) of eqs. (61)–(62) (eq. 62b read as Δ(ρ𝓔) = (ρ𝓔)' − ρ𝓔,
-  /// which makes the update exact for the ideal gas). A correction that would make ρ or P
-  /// non-positive is dropped (the state keeps its traced value: first order there).
+  /// which makes the update exact for the ideal gas). A correction that would make ρ or ρ𝓔
+  /// non-positive, or P ≤ eos().minPressure() (0 for a gas, −P∞ for a stiffened gas), is
+  /// dropped (the state keeps its traced value: first order there).
   /// The conserved variables of the gas do not depend on the direction d of the traced
   /// states; d is part of the driver's contract (the solid's corrections need it).
   void correct(int d, const Real* q, const Real* a, const Real* dU, Real* qOut) const;

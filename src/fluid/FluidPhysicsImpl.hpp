@@ -40,7 +40,9 @@ void FluidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a) 
     a(i, j, k, AKS) = rho * c2;
     a(i, j, k, APE) = eos.pE(rho, e);      // eq. (59)
     a(i, j, k, APRE) = eos.pRhoE(rho, e);  // eq. (60)
-    a(i, j, k, AG1) = rho * c2 / p;
+    const Real kp = eos.bulkModulusPressureDerivative(rho, e);
+    a(i, j, k, AKP) = kp;
+    a(i, j, k, AK0) = rho * c2 - kp * p;
   });
 }
 
@@ -56,7 +58,36 @@ void FluidPhysics::flattening(const Box<D>& cells, ConstView q, ConstView a, Vie
 template <int D>
 void FluidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi,
                          ConstView /*carried*/, View qm, View qp) const {
-  traceDirection<D>(d, cells, dt, dx, opt_.reconstruction, q, a, chi, qm, qp);
+  // The positivity safeguard of the traced states admits P > the EOS's lowest pressure
+  // (0 for a gas, −P∞ for a stiffened gas in tension).
+  traceDirection<D>(d, cells, dt, dx, opt_.reconstruction, q, a, chi, qm, qp, eos_->minPressure());
+  // The half-step source +Δt/2 s_i^n of eqs. (86) and (89), s in primitive variables at tⁿ:
+  // the body force accelerates v by g; the reaction (eq. 106) releases
+  // ΔQ = min(Q, Q̇ Δt/2) of the cell into ρ𝓔 at fixed ρ, so that each traced state gets
+  // Q −= ΔQ, ρ𝓔 += ρΔQ and P += (∂P/∂(ρ𝓔))_ρ ρΔQ (exact for the ideal gas).
+  const bool force = opt_.bodyForce.squaredNorm() > 0;
+  const auto* gas = dynamic_cast<const materials::ReactingIdealGas*>(eos_.get());
+  const bool react = gas && gas->params().Qdot0 > 0;
+  if (!force && !react) return;
+  const Real h = 0.5 * dt;
+  forEachCell(cells, [&](int i, int j, int k) {
+    Real dv[3] = {0, 0, 0}, dQ = 0, pRe = 0;
+    if (force)
+      for (int c = 0; c < 3; ++c) dv[c] = h * opt_.bodyForce(c);
+    const Real rho = q(i, j, k, QRHO), Q = q(i, j, k, QQ);
+    if (react && Q > 0) {
+      const Real e = q(i, j, k, QREINT) / rho;
+      dQ = gas->chemicalRelease(rho, e, Q, h);
+      pRe = gas->dPdE(rho, e) / rho;  // (∂P/∂(ρ𝓔))_ρ
+    }
+    for (const View& s : {qm, qp}) {
+      for (int c = 0; c < 3; ++c) s(i, j, k, QU + c) += dv[c];
+      const Real dRe = s(i, j, k, QRHO) * dQ;
+      s(i, j, k, QQ) -= dQ;
+      s(i, j, k, QREINT) += dRe;
+      s(i, j, k, QPRES) += pRe * dRe;
+    }
+  });
 }
 
 template <int D>

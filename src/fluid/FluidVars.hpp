@@ -18,10 +18,11 @@ inline constexpr int kNumPrim = 7;
 
 /// Per-cell auxiliaries evaluated with the EOS at tⁿ (§4.2.1): the sound speed c, the
 /// isentropic bulk modulus K_S = ρc² (eq. 76), P_𝓔 and P_ρ𝓔 of eqs. (59)–(60), and the
-/// first adiabatic exponent Γ₁ = ρc²/P (so that a traced state of pressure P has
-/// ρc² ≈ Γ₁P at the face).
-enum Aux : int { ACS = 0, AKS = 1, APE = 2, APRE = 3, AG1 = 4 };
-inline constexpr int kNumAux = 5;
+/// linear model of K_S in P along the isentrope, K_S(P') = AK0 + AKP·P' with
+/// AKP = K′_S = (∂K_S/∂P)_S and AK0 = K_S − K′_S P (exact for the ideal and stiffened
+/// gases), which gives a traced state of pressure P' its ρc² at the face.
+enum Aux : int { ACS = 0, AKS = 1, APE = 2, APRE = 3, AK0 = 4, AKP = 5 };
+inline constexpr int kNumAux = 6;
 
 /// One side of a face Riemann problem, in the face frame: `un` is the velocity along the
 /// face normal (direction d), `ut1`, `ut2` the two tangential components in cyclic order

@@ -54,6 +54,8 @@ class ReactingIdealGas final : public FluidEos {
   Real temperature(Real rho, Real e) const override;
   /// c² = γ_p P/ρ = γ_p (γ_p − 1) 𝓔 (from eq. 103 along an isentrope of eq. 102).
   Real soundSpeedSquared(Real rho, Real e) const override;
+  /// K_S = γP, so K′_S = γ.
+  Real bulkModulusPressureDerivative(Real, Real) const override { return p_.gamma; }
   /// ∂P/∂𝓔|_ρ = (γ_p − 1) ρ.
   Real dPdE(Real rho, Real e) const override;
   /// ∂P/∂ρ|_𝓔 = (γ_p − 1) 𝓔.

@@ -62,6 +62,17 @@ class FluidEos {
     return 0.0;
   }
 
+  /// K′_S = (∂K_S/∂P)_S, the pressure derivative of the isentropic bulk modulus K_S = ρc²
+  /// along the isentrope. The face Riemann problems carry ρc² from a cell to a traced
+  /// state of another pressure by K_S + K′_S (P_face − P): exact for the ideal and the
+  /// stiffened gas (K_S = γ(P + P∞), K′_S = γ), first order in ΔP otherwise. This default
+  /// differentiates numerically along the isentrope (central differences at ρ(1 ± 10⁻⁴),
+  /// 𝓔 from energyFromEntropy); models override it when they know it.
+  virtual Real bulkModulusPressureDerivative(Real rho, Real e) const;
+  /// The lowest admissible pressure: 0 for a gas, −P∞ for a stiffened gas (a liquid in
+  /// tension). The positivity safeguards of traced and corrected states test P > this.
+  virtual Real minPressure() const { return 0.0; }
+
   /// Sound speed c.
   Real soundSpeed(Real rho, Real e) const;
   /// Isentropic bulk modulus K_S = ρ c² = ∂P/∂ln ρ|_S (eq. 154: the fluid's modulus M^F).

@@ -40,6 +40,10 @@ class StiffenedGas final : public FluidEos {
   Real energyFromPressure(Real rho, Real p) const override;
   Real temperature(Real rho, Real e) const override;
   Real soundSpeedSquared(Real rho, Real e) const override;
+  /// K_S = γ(P + P∞), so K′_S = γ.
+  Real bulkModulusPressureDerivative(Real, Real) const override { return p_.gamma; }
+  /// −P∞: the liquid holds tension down to P + P∞ = 0.
+  Real minPressure() const override { return -p_.pInf; }
   Real dPdE(Real rho, Real e) const override;
   Real dPdRho(Real rho, Real e) const override;
 
