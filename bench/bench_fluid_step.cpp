@@ -1,6 +1,7 @@
 // One unsplit PPM/CTU step of the fluid phase on one core (§4.2): 3D levels of 64³ and
 // 128³ cells in 32³ boxes, for PPM, PLM and Godunov with the Colella–Glaz solver, and
-// PPM with HLLC; reported as cell-updates per second. A smooth, flattening-free field
+// PPM with HLLC; reported as cell-updates per second, with the seconds per step of each
+// part of the step (counters s_exchange, s_primitives, ... from hydro::StepTimers). A smooth, flattening-free field
 // (a blast region would exercise the same code; the cost per cell does not depend on it).
 #include <benchmark/benchmark.h>
 
@@ -48,6 +49,9 @@ void BM_FluidStep3D(benchmark::State& state, const char* recon, const char* solv
   const Real dt = integ.stableDt(U, 0.5);
   for (auto _ : state) integ.advance(U, dt);
   const double cells = static_cast<double>(layout.numCells());
+  // Where a step's time goes: seconds per step in each part (StepTimers).
+  for (const auto& [name, sec] : integ.timers().named())
+    state.counters["s_" + name] = sec / static_cast<double>(state.iterations());
   state.counters["cell_updates_per_s"] = benchmark::Counter(cells * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["cells"] = cells;
 }

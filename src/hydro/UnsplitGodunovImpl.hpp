@@ -212,9 +212,9 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
       }
       RowsOut<NC> Fr;
       for (int m = 0; m < NC; ++m) Fr[m] = rowAt(F, lo[0], j, k, m);
-      // Step 2. The transverse corrections of both sides, when this pass has them.
+      // Step 2. The transverse corrections of both sides, when this pass has them. (One
+      // clock reading per part and row: the previous row's last reading starts this one.)
       if (Fe) {
-        sw.lap();
         correctRow(qL, aL, il, jl, kl, cL);
         correctRow(qR, aR, lo[0], j, k, cR);
         for (int m = 0; m < NP; ++m) {
@@ -222,8 +222,6 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
           qR[m] = cR[m];
         }
         timers_.corrections += sw.lap();
-      } else {
-        sw.lap();
       }
       // Step 3. The Riemann solves of the row (eqs. 54, 55, 57).
       phys_.fluxRow(d, n, qL, aL, qR, aR, Fr);
