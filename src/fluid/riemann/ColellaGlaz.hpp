@@ -239,9 +239,16 @@ inline V load(const Real* p, int i) {
 /// the acoustic estimate and the first Newton iterate (cg::solveStar, it = 1), each
 /// expression as written there, branches as selects.
 template <class V>
-inline void firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, Real* const* out) {
+inline bool firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, Real* const* out) {
   const V lrho = load<V>(L.rho, i), lu = load<V>(L.un, i), lp = load<V>(L.p, i), lks = load<V>(L.ks, i);
   const V rrho = load<V>(R.rho, i), ru = load<V>(R.un, i), rp = load<V>(R.p, i), rks = load<V>(R.ks, i);
+  // admissible() of both states, lane by lane (true when a lane is not).
+  auto bad = [i](const FaceStateRows& S, const V& rho, const V& u, const V& p, const V& ks) {
+    const V re = load<V>(S.rhoe, i);
+    const V sum = rho + u + load<V>(S.ut1, i) + load<V>(S.ut2, i) + re + p + load<V>(S.Q, i) + ks;
+    return stdx::any_of(!(stdx::isfinite(sum) && rho > 0 && re > 0 && p >= 0 && ks > 0));
+  };
+  const bool inadmissible = bad(L, lrho, lu, lp, lks) || bad(R, rrho, ru, rp, rks);
   const V ltau = 1 / lrho, rtau = 1 / rrho;
   const V lC2 = lrho * lks, rC2 = rrho * rks;
   const V lC = stdx::sqrt(lC2), rC = stdx::sqrt(rC2);
@@ -270,6 +277,7 @@ inline void firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, 
   for (const auto& [k, v] : {std::pair{0, pNew}, {1, us}, {2, conv}, {3, ltau}, {4, rtau}, {5, lC}, {6, rC},
                              {7, lgam}, {8, rgam}})
     v.copy_to(out[k] + i, stdx::element_aligned);
+  return inadmissible;
 }
 
 /// Step 4 of colellaGlazRow for the V::size() faces at i: the state at ξ = 0 of the
@@ -331,15 +339,17 @@ inline void colellaGlazRow(int n, const FaceStateRows& L, const FaceStateRows& R
   using V = cg::stdx::native_simd<Real>;
   using V1 = cg::stdx::fixed_size_simd<Real, 1>;
   constexpr int w = static_cast<int>(V::size());
-  // Step 1. Validity of the whole row (one branch).
-  checkFaceRows("Colella-Glaz", n, L, R);
   // Scratch rows: P*, u*, converged, then τ, C, γ̂ of each side.
   Real* st[9];
   for (int k = 0; k < 9; ++k) st[k] = scratch + k * n;
-  // Step 2. The first iterate.
+  // Steps 1–2. The first iterate, and the validity of every state on the way: an
+  // inadmissible one is reported (RunError) before anything is written to F.
   int i = 0;
-  for (; i + w <= n; i += w) cg::firstIterate<V>(i, L, R, st);
-  for (; i < n; ++i) cg::firstIterate<V1>(i, L, R, st);
+  bool inadmissible = false;
+  for (; i + w <= n; i += w) inadmissible |= cg::firstIterate<V>(i, L, R, st);
+  for (; i < n; ++i) inadmissible |= cg::firstIterate<V1>(i, L, R, st);
+  if (inadmissible) [[unlikely]]
+    checkFaceRows("Colella-Glaz", n, L, R);
   // Step 3. The faces that need more than one iterate: the scalar iteration.
   for (i = 0; i < n; ++i)
     if (st[2][i] == 0) [[unlikely]] {
