@@ -15,6 +15,7 @@ fluid::FluidOptions fluidOptions(const io::Deck& deck) {
   o.split = deck.getBool("fluid.split");
   const auto g = deck.getReals("fluid.body_force");
   o.bodyForce = materials::Vec3(g[0], g[1], g[2]);
+  o.traceReaction = deck.getBool("fluid.trace_reaction");
   return o;
 }
 

@@ -54,6 +54,11 @@ void registerFluidKeys(io::Schema& s) {
   f.add(KeySpec::reals("body_force", "body-force acceleration g in the sources of eq. (63) [mm/us^2]")
             .byDefaultEach(0.0)
             .withLength(Length::point()));
+  f.add(KeySpec::boolean("trace_reaction",
+                         "add the reaction's half-step release to the traced states (eq. 86); off by default: "
+                         "with a threshold rate it burns the face states of the front cell and runs the "
+                         "detonation ahead (docs/method.md)")
+            .byDefault(false));
 
   auto init = TableSpec::make("The initial state of the gas.");
   init->setDiscriminator("kind", "kind of initial data");

@@ -30,6 +30,13 @@ struct FluidOptions {
   /// Dimensionally split sweeps instead of the unsplit CTU (a comparison option, e.g. for
   /// the roundness of a spherical blast; §4.2.1 explains why the paper does not split).
   bool split = false;
+  /// Add the reaction's half-step release ΔQ = min(Q, Q̇Δt/2) to the traced states (the
+  /// source of eq. 86). Off by default: with the threshold rate of eq. (106) the release is
+  /// complete within a step, and putting it into the face states of the cell at the front
+  /// drives a numerical precursor (at 800 cells, t = 4 µs: the front at 39.0 mm instead of
+  /// 35.8 mm, the peak pressure 28 GPa instead of 47). The body force's half-step source is
+  /// always applied.
+  bool traceReaction = false;
 };
 
 /// The fluid Physics of the CTU driver (hydro::GodunovPhysics). Holds a shared

@@ -67,7 +67,7 @@ void FluidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
   // Q −= ΔQ, ρ𝓔 += ρΔQ and P += (∂P/∂(ρ𝓔))_ρ ρΔQ (exact for the ideal gas).
   const bool force = opt_.bodyForce.squaredNorm() > 0;
   const auto* gas = dynamic_cast<const materials::ReactingIdealGas*>(eos_.get());
-  const bool react = gas && gas->params().Qdot0 > 0;
+  const bool react = opt_.traceReaction && gas && gas->params().Qdot0 > 0;
   if (!force && !react) return;
   const Real h = 0.5 * dt;
   forEachCell(cells, [&](int i, int j, int k) {
@@ -115,9 +115,17 @@ void FluidPhysics::sources(const Box<D>& cells, ConstView U0, View U1, Real dt, 
       U1(i, j, k, URHOQ) -= r1 * dQ;
     }
     if (force) {
+      // Eq. (63d) with G = (0, ρg, ρv·g): the momentum source first, then the work with the
+      // velocity averaged over the step ending in it, v̄ = ½(vⁿ + vⁿ⁺¹) with
+      // vⁿ⁺¹ = (ρṽ + Δt ρ̄ g)/ρ̃ (a reading of eq. 63c for this term): the work is then
+      // exactly the kinetic energy the momentum change implies. With v̄ = ½(vⁿ + ṽ) of the
+      // flux-only update, the internal energy would lose ½ρg²Δt² per step, a first-order
+      // error (a falling density wave converged at order 1.0).
       Real vb[3];
-      for (int c = 0; c < 3; ++c) vb[c] = 0.5 * (v0[c] + v1[c]);
-      for (int c = 0; c < 3; ++c) U1(i, j, k, UMX + c) += dt * rb * g(c);
+      for (int c = 0; c < 3; ++c) {
+        U1(i, j, k, UMX + c) += dt * rb * g(c);
+        vb[c] = 0.5 * (v0[c] + U1(i, j, k, UMX + c) / r1);
+      }
       U1(i, j, k, UENER) += dt * rb * (vb[0] * g(0) + vb[1] * g(1) + vb[2] * g(2));
     }
   });

@@ -194,6 +194,7 @@ TEST_CASE("fluid: the tracing adds the half-step sources of eq. (86)", "[fluid]"
   auto eos = std::make_shared<materials::ReactingIdealGas>(gp);
   FluidOptions opt;
   opt.bodyForce = materials::Vec3(0.5, -1.0, 2.0);
+  opt.traceReaction = true;
   const Box<1> cells(IntVect<1>::zero(), IntVect<1>::uniform(3));
   const Box<1> g = grow(cells, 4);
   const Real rho = 1.7, e = 3.0, Q = 0.4, dt = 0.01;

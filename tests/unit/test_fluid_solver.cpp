@@ -190,10 +190,12 @@ v = [0.1, 0.0, 0.0]
   for (int s = 0; s < 20; ++s) {
     const Real dt = r.integrator.stableDt(r.U, 0.8);
     r.integrator.advance(r.U, dt);
-    // Uniform flow: no flux differences, so the preliminary state of eq. (63a) is Uⁿ and
-    // q̄ = qⁿ: ρv gains ρ g dt, ρE gains ρ (vⁿ·g) dt.
-    E += dt * 2.0 * v.dot(g);
-    v += dt * g;
+    // Uniform flow: no flux differences, so the preliminary state of eq. (63a) is Uⁿ:
+    // ρv gains ρ g dt, and the work ρ v̄·g dt with v̄ = ½(vⁿ + vⁿ⁺¹) is exactly the gain of
+    // kinetic energy (the exact solution keeps the internal energy: 𝓔 is constant).
+    const Vec3 vNew = v + dt * g;
+    E += 0.5 * 2.0 * (vNew.squaredNorm() - v.squaredNorm());
+    v = vNew;
     t += dt;
   }
   r.forCells([&](const Vec3&, const Real* u, const int*) {

@@ -143,4 +143,54 @@ shape = {{ type = "half-space", normal = [1.0, 0, 0], offset = 1.0 }}
   std::cout << fmt::format("detonation front {:.4f} mm at 2 us, {:.4f} mm at 4 us: speed {:.5f} km/s, D_CJ {:.5f}\n",
                            x2, x4, speed, dcj);
   CHECK(std::fabs(speed - dcj) <= 0.01 * dcj);  // the acceptance: within 1 %
+  // The leading shock (the last cell whose pressure is above 100 p0) travels with the
+  // reaction: the instantaneous release has no reaction zone to resolve, so the shock
+  // leads the Q front by a few cells of the shock's own smearing. 0.5 mm = 10 cells; a
+  // shock decoupled from the burn (a numerical precursor) leads by millimetres.
+  Real xShock = 0;
+  run.forCells([&](const Vec3& c, const Real* u, const int*) {
+    const Real r = u[fluid::URHO];
+    Real v2 = 0;
+    for (int a = 0; a < 3; ++a) v2 += (u[fluid::UMX + a] / r) * (u[fluid::UMX + a] / r);
+    const Real e = u[fluid::UENER] / r - 0.5 * v2 - u[fluid::URHOQ] / r;
+    if (eos.pressure(r, e) > 100 * p0) xShock = std::max(xShock, c(0));
+  });
+  INFO(fmt::format("leading shock {:.4f} mm, Q front {:.4f} mm", xShock, x4));
+  CHECK(xShock - x4 <= 0.5);
+  CHECK(xShock >= x4);
+}
+
+TEST_CASE("fluid: a density wave falling under a body force converges at second order", "[fluid][waves]") {
+  // ρ = ρ₀(1 + ε sin 2πx), P uniform, v = 0 at t = 0, a body force g along x on a periodic
+  // line: every parcel accelerates by g, so the exact solution is the initial wave moved by
+  // ½gt² with v = gt and P unchanged. Its face states need the half-step source of eq. (86)
+  // (+Δt/2·g in the traced velocities): without it the fluxes advect with the velocity of tⁿ
+  // and the wave lags by Σ½gΔt² = ½gtΔt, a first-order error. ε = 0.1: an entropy wave is
+  // exact at any amplitude.
+  auto err = [](int n) {
+    const std::string deck = waveDeck(1, n, "entropy", "[1, 0, 0]", "[0, 0, 0]", "ppm");
+    const Real g = 2.0, t = 0.5, eps = 0.1;
+    FluidRun<1> run(deck, {"fluid.body_force=[2.0, 0.0, 0.0]", "fluid.init.amplitude=0.1", "run.cfl=0.8"});
+    run.runTo(t);
+    const fluid::LinearWave w = fluid::linearWave(run.deck, *run.eos);
+    LevelData<1> exact(run.layout, fluid::kNumCons, 0);
+    fluid::fillCellAverages<1>(exact, *run.eos, [&](const Vec3& x) {
+      fluid::GasState s = w.at(x - Vec3(0.5 * g * t * t, 0, 0), 0);
+      s.v(0) = g * t;
+      return s;
+    });
+    Real e = 0;
+    for (int l = 0; l < run.U.numLocal(); ++l) {
+      const auto a = run.U[l].constView(), b = exact[l].constView();
+      forEachCell(run.U.validBox(l), [&](int i, int j, int k) {
+        e += std::fabs(a(i, j, k, fluid::URHO) - b(i, j, k, fluid::URHO)) * run.domain.cellVolume();
+      });
+    }
+    return e / eps;
+  };
+  const Real e64 = err(64), e128 = err(128), e256 = err(256);
+  const Real o = std::log2(e128 / e256);
+  std::cout << fmt::format("density wave under a body force L1/eps: {:.3e} {:.3e} {:.3e}, order {:.2f} {:.2f}\n",
+                           e64, e128, e256, std::log2(e64 / e128), o);
+  CHECK(o >= 1.8);  // second order, allowing PPM's clipping of the extrema (as for the entropy wave)
 }
