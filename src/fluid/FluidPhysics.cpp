@@ -190,29 +190,28 @@ void FluidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, cons
                            const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
                            const hydro::RowsOut<kNumCons>& F) const {
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  // The row solvers read the traced rows in place: the face frame is a choice of which
+  // velocity row is normal; only ρc² of each state is formed (scratch rows).
+  thread_local std::vector<Real> buf;
+  if (buf.size() < std::size_t(11) * n) buf.resize(std::size_t(11) * n);
+  Real* __restrict ksL = buf.data();
+  Real* __restrict ksR = ksL + n;
+  for (int i = 0; i < n; ++i) {
+    ksL[i] = aL[AK0][i] + aL[AKP][i] * qL[QPRES][i];  // ρc² at the traced pressure
+    ksR[i] = aR[AK0][i] + aR[AKP][i] * qR[QPRES][i];
+  }
+  const FaceStateRows l{qL[QRHO], qL[QU + d], qL[QU + t1], qL[QU + t2], qL[QREINT], qL[QPRES], qL[QQ], ksL};
+  const FaceStateRows r{qR[QRHO], qR[QU + d], qR[QU + t1], qR[QU + t2], qR[QREINT], qR[QPRES], qR[QQ], ksR};
+  const FaceFluxRows f{{F[URHO], F[UMX + d], F[UMX + t1], F[UMX + t2], F[UENER], F[URHOQ]}};
   switch (opt_.riemann) {
-    case RiemannSolver::ColellaGlaz: {
-      // The row solver reads the traced rows in place: the face frame is a choice of
-      // which velocity row is normal; only ρc² of each state is formed (scratch rows).
-      thread_local std::vector<Real> buf;
-      if (buf.size() < std::size_t(11) * n) buf.resize(std::size_t(11) * n);
-      Real* __restrict ksL = buf.data();
-      Real* __restrict ksR = ksL + n;
-      for (int i = 0; i < n; ++i) {
-        ksL[i] = aL[AK0][i] + aL[AKP][i] * qL[QPRES][i];  // ρc² at the traced pressure
-        ksR[i] = aR[AK0][i] + aR[AKP][i] * qR[QPRES][i];
-      }
-      const FaceStateRows l{qL[QRHO], qL[QU + d], qL[QU + t1], qL[QU + t2], qL[QREINT], qL[QPRES], qL[QQ], ksL};
-      const FaceStateRows r{qR[QRHO], qR[QU + d], qR[QU + t1], qR[QU + t2], qR[QREINT], qR[QPRES], qR[QQ], ksR};
-      const FaceFluxRows f{{F[URHO], F[UMX + d], F[UMX + t1], F[UMX + t2], F[UENER], F[URHOQ]}};
+    case RiemannSolver::ColellaGlaz:
       return colellaGlazRow(n, l, r, f, ksR + n);
-    }
-    // The other solvers run face by face, each inlined in its loop.
     case RiemannSolver::HLLC:
-      return fluxRowWith(d, n, qL, aL, qR, aR, F, [](const FaceState& l, const FaceState& r) { return hllcFlux(l, r); });
+      return hllcRow(n, l, r, f);
+    // The exact solver iterates per face: face by face, inlined in its loop.
     case RiemannSolver::Exact:
       return fluxRowWith(d, n, qL, aL, qR, aR, F,
-                         [](const FaceState& l, const FaceState& r) { return exactIdealGasFlux(l, r); });
+                         [](const FaceState& a, const FaceState& b) { return exactIdealGasFlux(a, b); });
   }
   throw LogicError("FluidPhysics::fluxRow: invalid RiemannSolver value");
 }

@@ -13,6 +13,7 @@
 
 #include "fluid/FluidPhysicsImpl.hpp"
 #include "fluid/riemann/ColellaGlaz.hpp"
+#include "fluid/riemann/HLLC.hpp"
 #include "materials/IdealGas.hpp"
 #include "materials/Presets.hpp"
 #include "materials/StiffenedGas.hpp"
@@ -45,7 +46,9 @@ bool sameBits(Real a, Real b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 }  // namespace
 
-TEST_CASE("fluid rows: the Colella-Glaz row solver is colellaGlazFlux bit for bit", "[fluid][riemann]") {
+TEST_CASE("fluid rows: the Colella-Glaz and HLLC row solvers are their face solvers bit for bit",
+          "[fluid][riemann]") {
+  for (const bool hllc : {false, true}) {
   std::mt19937 g(7);
   for (int n : {1, 3, 4, 5, 17, 64}) {  // SIMD lanes and tails of every length
     std::vector<FaceState> L(n), R(n);
@@ -73,14 +76,18 @@ TEST_CASE("fluid rows: the Colella-Glaz row solver is colellaGlazFlux bit for bi
     };
     FaceFluxRows F;
     for (int m = 0; m < 6; ++m) F.f[m] = flux.data() + m * n;
-    colellaGlazRow(n, rows(lc), rows(rc), F, scratch.data());
+    if (hllc)
+      hllcRow(n, rows(lc), rows(rc), F);
+    else
+      colellaGlazRow(n, rows(lc), rows(rc), F, scratch.data());
     long differ = 0;
     for (int i = 0; i < n; ++i) {
-      const FaceFlux ref = colellaGlazFlux(L[i], R[i]);
+      const FaceFlux ref = hllc ? hllcFlux(L[i], R[i]) : colellaGlazFlux(L[i], R[i]);
       for (int m = 0; m < 6; ++m) differ += !sameBits(F.f[m][i], ref.f[m]);
     }
-    INFO("row length " << n);
+    INFO((hllc ? "HLLC" : "Colella-Glaz") << ", row length " << n);
     CHECK(differ == 0);
+  }
   }
 }
 

@@ -51,7 +51,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <experimental/simd>
 #include <utility>
 
 #include "fluid/riemann/RiemannCommon.hpp"
@@ -219,21 +218,9 @@ inline FaceFlux colellaGlazFlux(const FaceState& L, const FaceState& R) {
 
 namespace cg {
 
+using rows::load;
+using rows::select;
 namespace stdx = std::experimental;
-
-/// The lanes of V where m holds take a, the others b.
-template <class V>
-inline V select(const typename V::mask_type& m, const V& a, const V& b) {
-  V r = b;
-  stdx::where(m, r) = a;
-  return r;
-}
-
-/// The entries [i, i + V::size()) of a row.
-template <class V>
-inline V load(const Real* p, int i) {
-  return V(p + i, stdx::element_aligned);
-}
 
 /// Step 2 of colellaGlazRow for the V::size() faces at i: the side constants (cg::side),
 /// the acoustic estimate and the first Newton iterate (cg::solveStar, it = 1), each
@@ -336,8 +323,8 @@ inline void sampleAndFlux(int i, const FaceStateRows& L, const FaceStateRows& R,
 /// reals. RunError naming both states of the first inadmissible face.
 inline void colellaGlazRow(int n, const FaceStateRows& L, const FaceStateRows& R, const FaceFluxRows& F,
                            Real* scratch) {
-  using V = cg::stdx::native_simd<Real>;
-  using V1 = cg::stdx::fixed_size_simd<Real, 1>;
+  using V = rows::Lanes;
+  using V1 = rows::Lane;
   constexpr int w = static_cast<int>(V::size());
   // Scratch rows: P*, u*, converged, then τ, C, γ̂ of each side.
   Real* st[9];

@@ -98,4 +98,73 @@ inline FaceFlux hllcFlux(const FaceState& L, const FaceState& R) {
   return F;
 }
 
+namespace hllc {
+
+/// hllcFlux for the V::size() faces at i of a row: every region's flux is formed and the
+/// one containing ξ = 0 selected (the same operations as hllcFlux, so the same bits).
+template <class V>
+inline void lanes(int i, const FaceStateRows& L, const FaceStateRows& R, const FaceFluxRows& F) {
+  using rows::load;
+  using rows::select;
+  namespace stdx = std::experimental;
+  struct Side {
+    V rho, un, ut1, ut2, rhoe, p, Q, ks;
+  };
+  auto side = [i](const FaceStateRows& S) {
+    return Side{load<V>(S.rho, i),  load<V>(S.un, i), load<V>(S.ut1, i), load<V>(S.ut2, i),
+                load<V>(S.rhoe, i), load<V>(S.p, i),  load<V>(S.Q, i),   load<V>(S.ks, i)};
+  };
+  const Side l = side(L), r = side(R);
+  // Steps 1–3 of hllcFlux.
+  const V cL = stdx::sqrt(l.ks / l.rho), cR = stdx::sqrt(r.ks / r.rho);
+  const V sL = stdx::sqrt(l.rho), sR = stdx::sqrt(r.rho), sS = sL + sR;
+  const V uT = (sL * l.un + sR * r.un) / sS;
+  const V du = r.un - l.un;
+  const V d = stdx::sqrt((sL * cL * cL + sR * cR * cR) / sS + 0.5 * (sL * sR) / (sS * sS) * du * du);
+  const V a1 = l.un - cL, a2 = uT - d, b1 = r.un + cR, b2 = uT + d;
+  const V SL = select<V>(a2 < a1, a2, a1);  // std::min(a1, a2)
+  const V SR = select<V>(b1 < b2, b2, b1);  // std::max(b1, b2)
+  const V mL = l.rho * (SL - l.un), mR = r.rho * (SR - r.un);
+  const V Ss = ((r.p - l.p) + (l.un * mL - r.un * mR)) / (mL - mR);
+  // Step 4: the physical flux and the star flux of each side (physicalFlux, starFlux).
+  auto fluxes = [&](const Side& s, const V& SK, V* Fp, V* Fs) {
+    const V m = s.rho * s.un;
+    const V rhoE = s.rhoe + 0.5 * s.rho * (s.un * s.un + s.ut1 * s.ut1 + s.ut2 * s.ut2) + s.rho * s.Q;
+    Fp[0] = m;
+    Fp[1] = m * s.un + s.p;
+    Fp[2] = m * s.ut1;
+    Fp[3] = m * s.ut2;
+    Fp[4] = s.un * (rhoE + s.p);
+    Fp[5] = m * s.Q;
+    const V U[kNumCons] = {s.rho, s.rho * s.un, s.rho * s.ut1, s.rho * s.ut2, rhoE, s.rho * s.Q};
+    const V a = SK - s.un;
+    const V rhoS = s.rho * a / (SK - Ss);
+    const V Us[kNumCons] = {rhoS,           rhoS * Ss,
+                            rhoS * s.ut1,   rhoS * s.ut2,
+                            rhoS * (U[UENER] / s.rho + (Ss - s.un) * (Ss + s.p / (s.rho * a))),
+                            rhoS * s.Q};
+    for (int k = 0; k < kNumCons; ++k) Fs[k] = Fp[k] + SK * (Us[k] - U[k]);
+  };
+  V FLp[kNumCons], FLs[kNumCons], FRp[kNumCons], FRs[kNumCons];
+  fluxes(l, SL, FLp, FLs);
+  fluxes(r, SR, FRp, FRs);
+  const auto inL = SL >= 0, inR = SR <= 0, starL = Ss >= 0;
+  for (int k = 0; k < kNumCons; ++k) {
+    const V star = select<V>(starL, FLs[k], FRs[k]);
+    rows::store(select<V>(inL, FLp[k], select<V>(inR, FRp[k], star)), F.f[k], i);
+  }
+}
+
+}  // namespace hllc
+
+/// The HLLC fluxes of a row of n faces, several at a time in SIMD lanes: hllcFlux bit for
+/// bit. RunError naming both states of the first inadmissible face.
+inline void hllcRow(int n, const FaceStateRows& L, const FaceStateRows& R, const FaceFluxRows& F) {
+  checkFaceRows("HLLC", n, L, R);
+  constexpr int w = static_cast<int>(rows::Lanes::size());
+  int i = 0;
+  for (; i + w <= n; i += w) hllc::lanes<rows::Lanes>(i, L, R, F);
+  for (; i < n; ++i) hllc::lanes<rows::Lane>(i, L, R, F);
+}
+
 }  // namespace cesf::fluid

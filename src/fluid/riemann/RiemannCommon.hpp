@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <experimental/simd>
 #include <string>
 
 #include "core/Error.hpp"
@@ -103,6 +104,37 @@ inline void checkFaceStates(const char* solver, const FaceState& L, const FaceSt
   if (!(admissible(L) & admissible(R))) [[unlikely]]
     throwInadmissibleFaceStates(solver, L, R);
 }
+
+/// SIMD lanes for the row solvers (std::experimental::simd): a row is processed
+/// `Lanes::size()` faces at a time and its tail one face at a time (`Lane`), with the same
+/// IEEE operations as the scalar solvers, so that both give the same bits.
+namespace rows {
+
+namespace stdx = std::experimental;
+using Lanes = stdx::native_simd<Real>;
+using Lane = stdx::fixed_size_simd<Real, 1>;
+
+/// The lanes of V where m holds take a, the others b.
+template <class V>
+inline V select(const typename V::mask_type& m, const V& a, const V& b) {
+  V r = b;
+  stdx::where(m, r) = a;
+  return r;
+}
+
+/// The entries [i, i + V::size()) of a row.
+template <class V>
+inline V load(const Real* p, int i) {
+  return V(p + i, stdx::element_aligned);
+}
+
+/// Stores v into the entries [i, i + V::size()) of a row.
+template <class V>
+inline void store(const V& v, Real* p, int i) {
+  v.copy_to(p + i, stdx::element_aligned);
+}
+
+}  // namespace rows
 
 /// The validity check of a row of faces: one pass, then the first bad face is reported
 /// with both of its states.
