@@ -110,6 +110,11 @@ class FluidPhysics {
   Real maxRate(const Box<D>& cells, ConstView U, const std::array<Real, D>& dx) const;
 
  private:
+  /// `primitives` with the EOS calls of `eos` (FluidPhysicsImpl.hpp, detail::AnyEos or an
+  /// inlined model).
+  template <int D, class Eos>
+  void primitivesWith(const Box<D>& cells, ConstView U, View q, View a, const Eos& eos) const;
+
   std::shared_ptr<const materials::FluidEos> eos_;
   FluidOptions opt_;
 };

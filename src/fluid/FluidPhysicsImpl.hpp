@@ -14,9 +14,45 @@
 
 namespace cesf::fluid {
 
+namespace detail {
+
+/// The EOS calls of `primitives` through the virtual interface.
+struct AnyEos {
+  const materials::FluidEos& eos;
+  Real pressure(Real r, Real e) const { return eos.pressure(r, e); }
+  Real soundSpeedSquared(Real r, Real e) const { return eos.soundSpeedSquared(r, e); }
+  Real pE(Real r, Real e) const { return eos.pE(r, e); }
+  Real pRhoE(Real r, Real e) const { return eos.pRhoE(r, e); }
+  Real kPrime(Real r, Real e) const { return eos.bulkModulusPressureDerivative(r, e); }
+};
+
+/// The same calls for the (reacting) ideal gas, inlined: the expressions of
+/// ReactingIdealGas (eqs. 102–103) and of FluidEos::pE, pRhoE (eqs. 59–60) in the same
+/// order, so the same bits. The state checks of the model are those `primitives` has
+/// already made (ρ > 0, 𝓔 > 0, finite).
+struct IdealGasEos {
+  Real g;
+  Real pressure(Real r, Real e) const { return (g - 1.0) * r * e; }
+  Real soundSpeedSquared(Real, Real e) const { return g * (g - 1.0) * e; }
+  Real pE(Real r, Real e) const { return (g - 1.0) * r - (r / e) * ((g - 1.0) * e); }
+  Real pRhoE(Real, Real e) const { return ((g - 1.0) * e) / e; }
+  Real kPrime(Real, Real) const { return g; }
+};
+
+}  // namespace detail
+
 template <int D>
 void FluidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a) const {
-  const materials::FluidEos& eos = *eos_;
+  // The EOS chosen once per box: the ideal gas inlined, any other model through its
+  // virtual interface.
+  if (const auto* gas = dynamic_cast<const materials::ReactingIdealGas*>(eos_.get()))
+    primitivesWith<D>(cells, U, q, a, detail::IdealGasEos{gas->params().gamma});
+  else
+    primitivesWith<D>(cells, U, q, a, detail::AnyEos{*eos_});
+}
+
+template <int D, class Eos>
+void FluidPhysics::primitivesWith(const Box<D>& cells, ConstView U, View q, View a, const Eos& eos) const {
   forEachCell(cells, [&](int i, int j, int k) {
     const Real rho = U(i, j, k, URHO);
     const Real inv = 1.0 / rho;
@@ -40,7 +76,7 @@ void FluidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a) 
     a(i, j, k, AKS) = rho * c2;
     a(i, j, k, APE) = eos.pE(rho, e);      // eq. (59)
     a(i, j, k, APRE) = eos.pRhoE(rho, e);  // eq. (60)
-    const Real kp = eos.bulkModulusPressureDerivative(rho, e);
+    const Real kp = eos.kPrime(rho, e);
     a(i, j, k, AKP) = kp;
     a(i, j, k, AK0) = rho * c2 - kp * p;
   });
