@@ -9,6 +9,10 @@
 #include <algorithm>
 #include <cstddef>
 #include <vector>
+#ifdef CESF_DEBUG
+#include <source_location>
+#include <string>
+#endif
 
 #include "core/Real.hpp"
 #include "core/Error.hpp"
@@ -16,9 +20,33 @@
 
 namespace cesf {
 
+#ifdef CESF_DEBUG
+namespace debug {
+/// The debug build's bounds-check failure: a LogicError naming the caller's file:line,
+/// the index, the component and the bounds of the view (or array).
+[[noreturn, gnu::cold, gnu::noinline]] inline void throwIndexError(const std::source_location& at,
+                                                               const char* what, const int* idx, int nidx, int n,
+                                                               const int* lo, const int* hi, int nd, int ncomp) {
+  auto tuple = [](const int* v, int m) {
+    std::string s = "(";
+    for (int d = 0; d < m; ++d) s += (d ? ", " : "") + std::to_string(v[d]);
+    return s + ")";
+  };
+  throw LogicError(std::string(at.file_name()) + ":" + std::to_string(at.line()) + ": " + what + ": index " +
+                   tuple(idx, nidx) + ", component " + std::to_string(n) + " outside the bounds " +
+                   tuple(lo, nd) + ".." + tuple(hi, nd) + " with " + std::to_string(ncomp) + " components");
+}
+}  // namespace debug
+#endif
+
 /// A light, non-owning view of box x components data, indexed (i, j, k, n) in every
 /// dimension (j, k are 0 when D < 2, 3), in the AMReX Array4 style. Kernels take
 /// views by value; the unit-stride index i belongs in the innermost loop.
+///
+/// With CESF_DEBUG (the debug build, `make test-debug`) operator() checks that (i, j, k)
+/// is in [lo, hi] and 0 <= n < ncomp, and row() the same for (j, k, n) (a row pointer
+/// is indexed along i by its user), throwing a LogicError that names the caller's line.
+/// In Release they are the bare index computations.
 template <typename T>
 struct ArrayView {
   T* p = nullptr;
@@ -36,14 +64,34 @@ struct ArrayView {
     return c;
   }
 
+#ifdef CESF_DEBUG
+  T& operator()(int i, int j, int k, int n = 0, std::source_location at = std::source_location::current()) const {
+    if (!contains(i, j, k) || n < 0 || n >= ncomp) {
+      const int idx[3] = {i, j, k};
+      debug::throwIndexError(at, "ArrayView", idx, 3, n, lo, hi, 3, ncomp);
+    }
+    return p[(i - lo[0]) + (j - lo[1]) * sj + (k - lo[2]) * sk + n * sn];
+  }
+#else
   T& operator()(int i, int j, int k, int n = 0) const {
     return p[(i - lo[0]) + (j - lo[1]) * sj + (k - lo[2]) * sk + n * sn];
   }
+#endif
   bool contains(int i, int j, int k) const {
     return i >= lo[0] && i <= hi[0] && j >= lo[1] && j <= hi[1] && k >= lo[2] && k <= hi[2];
   }
   /// Pointer to the start of row (j, k) of component n, indexed by i - lo[0].
+#ifdef CESF_DEBUG
+  T* row(int j, int k, int n = 0, std::source_location at = std::source_location::current()) const {
+    if (j < lo[1] || j > hi[1] || k < lo[2] || k > hi[2] || n < 0 || n >= ncomp) {
+      const int idx[2] = {j, k};
+      debug::throwIndexError(at, "ArrayView::row (j, k)", idx, 2, n, lo + 1, hi + 1, 2, ncomp);
+    }
+    return p + (j - lo[1]) * sj + (k - lo[2]) * sk + n * sn;
+  }
+#else
   T* row(int j, int k, int n = 0) const { return p + (j - lo[1]) * sj + (k - lo[2]) * sk + n * sn; }
+#endif
 };
 
 using View = ArrayView<Real>;
@@ -100,8 +148,19 @@ class FArray {
   ConstView view() const { return makeView<const Real>(data_.data()); }
   ConstView constView() const { return view(); }
 
+#ifdef CESF_DEBUG
+  Real& operator()(const IntVect<D>& p, int n = 0, std::source_location at = std::source_location::current()) {
+    check(p, n, at);
+    return data_[offset(p, n)];
+  }
+  Real operator()(const IntVect<D>& p, int n = 0, std::source_location at = std::source_location::current()) const {
+    check(p, n, at);
+    return data_[offset(p, n)];
+  }
+#else
   Real& operator()(const IntVect<D>& p, int n = 0) { return data_[offset(p, n)]; }
   Real operator()(const IntVect<D>& p, int n = 0) const { return data_[offset(p, n)]; }
+#endif
 
   void setVal(Real x) { std::fill(data_.begin(), data_.end(), x); }
   void setVal(Real x, const Box<D>& region, int n0, int nc) {
@@ -130,6 +189,16 @@ class FArray {
   }
 
  private:
+#ifdef CESF_DEBUG
+  /// The debug build's check of the element accessors: p in box(), 0 <= n < nComp().
+  void check(const IntVect<D>& p, int n, const std::source_location& at) const {
+    if (box_.contains(p) && n >= 0 && n < ncomp_) return;
+    int idx[D], lo[D], hi[D];
+    for (int d = 0; d < D; ++d) { idx[d] = p[d]; lo[d] = box_.lo(d); hi[d] = box_.hi(d); }
+    debug::throwIndexError(at, "FArray", idx, D, n, lo, hi, D, ncomp_);
+  }
+#endif
+
   template <typename T>
   ArrayView<T> makeView(T* p) const {
     ArrayView<T> a;
