@@ -56,11 +56,12 @@ struct VofFluxInput {
 };
 
 /// Marks (1, else 0) the cells of `region` within r cells (box distance) of a cell that
-/// differs from one of its face neighbours in some phase fraction (`frac` must hold
-/// region grown by r + 1). Every cell whose radius-r neighbourhood is not of one state
-/// is marked (and a few more). A cell of radius-2 neighbourhood of one state is carried
-/// exactly by any step — every flux piece of its faces lies in cells of that state, so
-/// eq. 24 returns its fractions unchanged — and needs no fluxes and no update.
+/// differs from one of its face neighbours in some phase fraction, both cells in region
+/// grown by r (`frac` must hold region grown by r). Every cell whose radius-r
+/// neighbourhood is not of one state is marked (and a few more). A cell of radius-2
+/// neighbourhood of one state is carried exactly by any step — every flux piece of its
+/// faces lies in cells of that state, so eq. 24 returns its fractions unchanged — and
+/// needs no fluxes and no update.
 template <int D>
 void markActiveCells(ConstView frac, int nComp, const Box<D>& region, int r, FArray<D>& active);
 

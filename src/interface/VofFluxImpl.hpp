@@ -242,8 +242,16 @@ inline void facePieces(int d, const int f[3], const VofFluxInput<D>& in, PieceLi
 template <int D>
 void markActiveCells(ConstView frac, int nComp, const Box<D>& region, int r, FArray<D>& active) {
   // Step 1. J = 1 on the cells of region grown by r that differ from a face neighbour
-  // (frac must hold region grown by r + 1).
+  // in it (frac must hold region grown by r). A neighbour outside does not count: two
+  // differing cells matter only inside the radius-r neighbourhood of a region cell,
+  // and that holds a differing face-neighbour pair of its own, both cells in `big`.
   const Box<D> big = grow(region, r);
+  {
+    int lo[3], hi[3];
+    boxBounds3(big, lo, hi);
+    CESF_REQUIRE(frac.contains(lo[0], lo[1], lo[2]) && frac.contains(hi[0], hi[1], hi[2]) && frac.ncomp >= nComp,
+                 "markActiveCells: the fractions must hold the region grown by r");
+  }
   FArray<D> J(big, 1, 0.0);
   {
     const View j = J.view();
@@ -252,6 +260,7 @@ void markActiveCells(ConstView frac, int nComp, const Box<D>& region, int r, FAr
       for (int d = 0; d < D && !on; ++d)
         for (int s = -1; s <= 1 && !on; s += 2) {
           const int n[3] = {i + s * (d == 0), jj + s * (d == 1), k + s * (d == 2)};
+          if (!j.contains(n[0], n[1], n[2])) continue;
           for (int a = 0; a < nComp && !on; ++a) on = frac(n[0], n[1], n[2], a) != frac(i, jj, k, a);
         }
       j(i, jj, k) = on ? 1 : 0;
