@@ -30,6 +30,9 @@ endif()
 if(CESF_WERROR)
   add_compile_options(-Werror)
 endif()
+# The debug checks (CESF_ASSERT, the bounds checks of ArrayView and FArray) in the Debug
+# build type; Release compiles them out.
+add_compile_definitions($<$<CONFIG:Debug>:CESF_DEBUG>)
 
 # --- Dependencies (Debian packages; see deps/debian-packages.txt) -------------
 find_package(MPI REQUIRED COMPONENTS C CXX)
