@@ -2,11 +2,28 @@
 
 #include "core/Error.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace cesf::mpi {
 
 namespace {
 MPI_Comm g_comm = MPI_COMM_WORLD;
-}
+
+/// In the AddressSanitizer build (make test-debug), LeakSanitizer ignores the memory
+/// allocated while one of these lives, and what that memory points to. Open MPI does
+/// not free all it allocates in MPI_Init and MPI_Finalize (component and parameter
+/// tables, hwloc topology, PMIx and progress-thread state), much of it from components
+/// it has unloaded by exit, whose stacks no suppression could name. Every other
+/// allocation, MPI handles cesf creates included, is still checked.
+struct OpenMpiAllocations {
+#if defined(__SANITIZE_ADDRESS__)
+  OpenMpiAllocations() { __lsan_disable(); }
+  ~OpenMpiAllocations() { __lsan_enable(); }
+#endif
+};
+}  // namespace
 
 MPI_Comm comm() { return g_comm; }
 void setComm(MPI_Comm c) { g_comm = c; }
@@ -26,6 +43,7 @@ Environment::Environment(int* argc, char*** argv) {
   int init = 0;
   MPI_Initialized(&init);
   if (!init) {
+    [[maybe_unused]] const OpenMpiAllocations ignored;
     MPI_Init(argc, argv);
     owns_ = true;
   }
@@ -33,7 +51,10 @@ Environment::Environment(int* argc, char*** argv) {
 Environment::~Environment() {
   int fin = 0;
   MPI_Finalized(&fin);
-  if (owns_ && !fin) MPI_Finalize();
+  if (owns_ && !fin) {
+    [[maybe_unused]] const OpenMpiAllocations ignored;
+    MPI_Finalize();
+  }
 }
 
 Real allMin(Real x) {
