@@ -10,6 +10,15 @@ target_compile_definitions(cesf_tests PRIVATE
   CESF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CESF_BINARY_DIR="${CMAKE_BINARY_DIR}")
 catch_discover_tests(cesf_tests)
 
+# The environment of the tests that start ranks with mpiexec. The sanitized build adds
+# the LeakSanitizer suppressions of Open MPI's progress threads (sanitizer/lsan.supp),
+# which only the full unwinder can match.
+set(CESF_MPIEXEC_ENV OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+if(CESF_SANITIZE)
+  list(APPEND CESF_MPIEXEC_ENV ASAN_OPTIONS=fast_unwind_on_malloc=0
+       LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp)
+endif()
+
 # MPI tests: tests/mpi/*.cpp, one binary with its own main (MPI_Init), run on 1 and 2 ranks.
 file(GLOB CESF_MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
 add_executable(cesf_mpi_tests ${CESF_MPI_TESTS})
@@ -21,7 +30,7 @@ foreach(np 1 2)
     COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe --allow-run-as-root
             $<TARGET_FILE:cesf_mpi_tests>)
   set_tests_properties(mpi_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600
-    ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    ENVIRONMENT "${CESF_MPIEXEC_ENV}")
 endforeach()
 
 # Integration tests: scripts and whole runs of the cesf executable.

@@ -33,7 +33,7 @@ add_test(NAME cli_fluid_run_outputs
           -DDECK=${CMAKE_SOURCE_DIR}/verification/spherical-blast/blast-2d.toml -DCELLS=[40,40] -DTEND=0.05
           -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
 set_tests_properties(cli_fluid_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
-  ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  ENVIRONMENT "${CESF_MPIEXEC_ENV}")
 
 # docs/deck-reference.md is what `cesf deck-reference` prints today.
 add_test(NAME docs_deck_reference_current
@@ -47,4 +47,4 @@ add_test(NAME cli_run_outputs
           -DPYTHON=/usr/bin/python3 -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/test-runs
           -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
 set_tests_properties(cli_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
-  ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  ENVIRONMENT "${CESF_MPIEXEC_ENV}")

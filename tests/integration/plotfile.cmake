@@ -9,4 +9,4 @@ add_test(NAME yt_roundtrip
           ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe --allow-run-as-root
           $<TARGET_FILE:write_sample_plotfile> ${CMAKE_BINARY_DIR}/test_output/yt_roundtrip)
 set_tests_properties(yt_roundtrip PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS "io;yt"
-  ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  ENVIRONMENT "${CESF_MPIEXEC_ENV}")
