@@ -4,6 +4,15 @@
 
 #if defined(__SANITIZE_ADDRESS__)
 #include <sanitizer/lsan_interface.h>
+
+/// The AddressSanitizer build's default options, here because every cesf executable
+/// links this file (ASAN_OPTIONS still overrides them). intercept_tls_get_addr=0 works
+/// around a bug of GCC 12's sanitizer runtime: its __tls_get_addr interceptor can take
+/// the dynamic TLS block of a module loaded with dlopen (Open MPI's components) for an
+/// old glibc's, and then LeakSanitizer crashes at exit on a bogus range ("Tracer caught
+/// signal 11"), or not, depending on addresses. Without it LeakSanitizer does not scan
+/// those modules' thread-local storage; cesf's own, static TLS is still scanned.
+extern "C" const char* __asan_default_options() { return "intercept_tls_get_addr=0"; }
 #endif
 
 namespace cesf::mpi {
