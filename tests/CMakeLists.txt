@@ -8,7 +8,9 @@ add_executable(cesf_tests ${CESF_UNIT_TESTS})
 target_link_libraries(cesf_tests PRIVATE cesf_lib cesf_reference cesf_convergence Catch2::Catch2)
 target_compile_definitions(cesf_tests PRIVATE
   CESF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CESF_BINARY_DIR="${CMAKE_BINARY_DIR}")
-catch_discover_tests(cesf_tests)
+# --warn NoTests: a ctest entry whose name matches no test case fails (CMake splits a
+# discovered name at ';', and the halves would otherwise pass without running anything).
+catch_discover_tests(cesf_tests EXTRA_ARGS --warn NoTests)
 
 # The environment of the tests that start ranks with mpiexec. The sanitized build adds
 # the LeakSanitizer suppressions of Open MPI's progress threads (sanitizer/lsan.supp),

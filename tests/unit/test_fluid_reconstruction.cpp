@@ -149,7 +149,7 @@ TEST_CASE("PPM face values are fourth order, single valued, and the parabola kee
   }
 }
 
-TEST_CASE("Monotone data give monotone parabolas; at an extremum PPM and PLM go flat", "[fluid][reconstruction]") {
+TEST_CASE("Monotone data give monotone parabolas, at an extremum PPM and PLM go flat", "[fluid][reconstruction]") {
   // Increasing data with smooth parts, a jump and a kink. With u = 0 and dt = 0 every
   // wave reaches both faces, so qm, qp are the reconstruction's edges (PLM and PPM).
   const int n = 48;

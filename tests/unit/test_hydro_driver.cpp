@@ -230,7 +230,7 @@ TEST_CASE("hydro: the parts of a step called apart reproduce advanceBox bit for 
   CHECK(F.f[1].box() == surroundingNodes(A.validBox(A.numLocal() - 1), 1));
 }
 
-TEST_CASE("hydro: masks: nothing is computed where a phase is absent; first order where asked", "[hydro]") {
+TEST_CASE("hydro: masks: nothing is computed where a phase is absent, first order where asked", "[hydro]") {
   testing::FluidRun<2> run(blastDeck(2, "0.0"), {"grid.max_box_size=12"});
   run.runTo(0.005);
   REQUIRE(run.U.numLocal() == 1);
@@ -287,7 +287,10 @@ TEST_CASE("hydro: masks: nothing is computed where a phase is absent; first orde
     forEachCell(first.box(), [&](int i, int j, int) { first(IntVect<2>::fromIJK(i, j, 0)) = 1; });
     ctu.computeFluxes(valid, run.U[0].constView(), dx, dt, masked, hydro::CellMasks{{}, first.constView()});
     fluid::FluidOptions o = run.phys.options();
+    // First order is the cell value itself at every face: no tracing, so no half-step
+    // body-force source either (eq. 86), which the Godunov reconstruction would add.
     o.reconstruction = fluid::Reconstruction::Godunov;
+    o.bodyForce.setZero();
     const fluid::FluidPhysics godunov(run.eos, o);
     hydro::UnsplitGodunov<2, fluid::FluidPhysics> ctu1(godunov);
     hydro::BoxFluxes<2> ref;

@@ -538,7 +538,7 @@ TEST_CASE("outlines with full cells draw a grid-aligned block's surface", "[inte
 // ---------------------------------------------------------------------------------
 // 2D and 1D
 
-TEST_CASE("2D facets are segments along the line; outlines are closed", "[interface][facets]") {
+TEST_CASE("2D facets are segments along the line, outlines are closed", "[interface][facets]") {
   const auto dom = makeDomain<2>({9, 7, 1}, {-4, 2, 0}, {1.7, -0.4, 0}, {0.21, 0.33, 0});
   const Real X = coordScale(dom);
   const RVec<2> h = dom.dx();
@@ -606,7 +606,7 @@ TEST_CASE("2D facets are segments along the line; outlines are closed", "[interf
   }
 }
 
-TEST_CASE("1D facets are points; outlines are the facet and the material end", "[interface][facets]") {
+TEST_CASE("1D facets are points, outlines are the facet and the material end", "[interface][facets]") {
   const auto dom = makeDomain<1>({10, 1, 1}, {3, 0, 0}, {-0.6, 0, 0}, {0.15, 0, 0});
   for (const Real sign : {1.0, -1.0}) {
     const RVec<1> n{sign * 2.0};

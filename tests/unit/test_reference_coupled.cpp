@@ -165,7 +165,7 @@ TEST_CASE("coupled: fluid-fluid and solid-solid problems", "[reference][coupled]
   checkConservation(ss, 60.0, 5.0, 240);
 }
 
-TEST_CASE("coupled: separation opens a vacuum gap; stuck solids cannot cavitate", "[reference][coupled]") {
+TEST_CASE("coupled: separation opens a vacuum gap, stuck solids cannot cavitate", "[reference][coupled]") {
   // Gas pulled apart faster than its escape speeds: two vacuum fronts, no contact.
   const auto gp = gas(false).gas;
   const PointState g1 = gasState(gp, 1.84, Vec3(-20, 0, 0), 1.0), g2 = gasState(gp, 1.84, Vec3(20, 0, 0), 1.0);
