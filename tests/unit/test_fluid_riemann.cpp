@@ -304,6 +304,63 @@ TEST_CASE("Colella-Glaz on a stiffened gas: exact for shocks, third order for we
   CHECK(e[2] >= 10 * kColellaGlazTolerance);  // the error dominates the iteration tolerance
 }
 
+TEST_CASE("Colella-Glaz and HLLC admit a stiffened gas in tension, P* reaches down to -P_inf",
+          "[fluid][riemann]") {
+  // As above, the oracle solves the problem shifted by π, which is defined for P > −π.
+  const Real g = 4.4, pinf = 0.6;
+  auto shifted = [&](FaceState s) { return gas(g, s.rho, s.un, s.p + pinf, s.ut1, s.ut2, s.Q); };
+  auto exactP = [&](const FaceState& L, const FaceState& R) {
+    return -exactSolution(g, shifted(L), g, shifted(R)).interfaceStress() - pinf;
+  };
+  // Step 1. Shocks between states in tension: exact to the iteration tolerance (1e-8, ×10
+  // for the error estimate, relative to P* + π).
+  const Problem shocks[] = {{g, stiffened(g, pinf, 1.0, 0.05, -0.3), g, stiffened(g, pinf, 1.0, -0.05, -0.4)},
+                            {g, stiffened(g, pinf, 1.1, 0.5, -0.5, 0.2), g, stiffened(g, pinf, 0.9, -0.1, 0.3)}};
+  for (const Problem& c : shocks) {
+    const ref::RiemannSolution sol = exactSolution(g, shifted(c.L), g, shifted(c.R));
+    const Real pRef = -sol.interfaceStress() - pinf;
+    REQUIRE(pRef > std::max(c.L.p, c.R.p));
+    std::array<Real, kNumCons> Fr = referenceFlux(sol);
+    Fr[UMX] -= pinf;
+    const FaceFlux F = colellaGlazFlux(c.L, c.R);
+    CHECK(std::abs(F.p - pRef) <= 1e-7 * (pRef + pinf));
+    CHECK(fluxError(F.f, Fr.data(), fluxScale(c.L, c.R)) <= 1e-7);
+  }
+  // Step 2. Separating flows from P = 0.1 whose star pressure is negative: the two-shock
+  // error is third order in the strength ε (u = ±ε, P* from 0.1 down to about −0.2),
+  // as in the compressive range.
+  const Real eps[] = {0.2, 0.1, 0.05};
+  Real e[3];
+  for (int k = 0; k < 3; ++k) {
+    const FaceState L = stiffened(g, pinf, 1.0, -eps[k], 0.1), R = stiffened(g, pinf, 1.0, eps[k], 0.1);
+    const RiemannStar cg = colellaGlazStar(L, R);
+    const Real pRef = exactP(L, R);
+    if (k == 0) CHECK(pRef < -0.15);  // in tension
+    CHECK(cg.converged);
+    CHECK(cg.p < 0.1);
+    e[k] = std::abs(cg.p - pRef);
+  }
+  for (int k = 0; k < 2; ++k) CHECK(std::abs(std::log2(e[k] / e[k + 1]) - 3) <= 0.3);
+  // Step 3. Cavitation: flows that separate faster than the sum of the two rarefactions'
+  // escape speeds 2c/(γ−1) leave P* at the floor just above −P∞, flagged as vacuum, and
+  // every flux finite. The exact polytropic solver refuses the states (P < 0).
+  const FaceState L = stiffened(g, pinf, 1.0, -3.0, -0.2), R = stiffened(g, pinf, 1.0, 3.0, -0.2);
+  const RiemannStar cav = colellaGlazStar(L, R);
+  CHECK(cav.vacuum);
+  CHECK(cav.p > -pinf);
+  CHECK(cav.p < -pinf + 1e-9);  // the floor, 1e-12 of the pressure scale above −π
+  for (RiemannSolver s : {RiemannSolver::ColellaGlaz, RiemannSolver::HLLC}) {
+    const FaceFlux F = solveFace(s, L, R);
+    for (Real f : F.f) CHECK(std::isfinite(f));
+    CHECK(F.f[URHO] == Approx(0).margin(1e-12));  // symmetric: no mass crosses the face
+  }
+  CHECK_THROWS_WITH(solveFace(RiemannSolver::Exact, L, R), Catch::Contains("P >= 0"));
+  // Step 4. HLLC is consistent for a state in tension.
+  const FaceState t = stiffened(g, pinf, 1.0, 0.3, -0.4, 0.1, -0.2, 0.5);
+  const FaceFlux Fh = hllcFlux(t, t), Fp = physicalFlux(t);
+  for (int k = 0; k < kNumCons; ++k) CHECK(Fh.f[k] == Approx(Fp.f[k]).epsilon(1e-14).margin(1e-15));
+}
+
 TEST_CASE("Every solver is consistent: F(q, q) is the physical flux", "[fluid][riemann]") {
   const FaceState states[] = {gas(1.4, 1.0, 0.0, 1.0),
                               gas(1.4, 1.3, 0.4, 2.0, 0.5, -0.7, 1.5),
@@ -413,7 +470,7 @@ TEST_CASE("Inadmissible face states are a RunError naming both states", "[fluid]
   };
   with([](FaceState& s) { s.rho = 0; });
   with([](FaceState& s) { s.rho = -1; });
-  with([](FaceState& s) { s.p = -1e-3; });
+  with([](FaceState& s) { s.p = -s.rhoe; });  // ρ𝓔 + P = 0: no local stiffened-gas fit
   with([](FaceState& s) { s.ks = 0; });
   with([](FaceState& s) { s.rhoe = 0; });
   with([](FaceState& s) { s.un = kNaN; });
@@ -432,6 +489,13 @@ TEST_CASE("Inadmissible face states are a RunError naming both states", "[fluid]
                           Catch::Contains("unphysical face state"));
       }
     }
+  // P < 0 with ρ𝓔 + P > 0 (tension) is admissible to Colella–Glaz and HLLC, not to the
+  // exact polytropic solver.
+  FaceState tense = good;
+  tense.p = -1e-3;
+  CHECK_NOTHROW(solveFace(RiemannSolver::ColellaGlaz, good, tense));
+  CHECK_NOTHROW(solveFace(RiemannSolver::HLLC, tense, good));
+  CHECK_THROWS_WITH(solveFace(RiemannSolver::Exact, good, tense), Catch::Contains("P >= 0"));
   // P = 0 (cold gas) is admissible.
   FaceState cold = good;
   cold.p = 0;

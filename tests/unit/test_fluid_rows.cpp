@@ -24,16 +24,23 @@ using namespace cesf::fluid;
 namespace {
 
 /// A random admissible face state: an ideal gas (γ ∈ [1.1, 3]) or a stiffened gas
-/// (P∞ up to 10 P), pressures over six decades, velocities up to ±3 sound speeds.
+/// (P∞ up to 10 |P|, in tension P ∈ (−0.9 P∞, 0) one time in eight), pressures over six
+/// decades, velocities up to ±3 sound speeds.
 FaceState randomState(std::mt19937& g) {
   std::uniform_real_distribution<Real> u01(0, 1);
   FaceState s;
   const Real gam = 1.1 + 1.9 * u01(g);
-  const Real pinf = u01(g) < 0.3 ? 10 * u01(g) : 0;
+  const Real r = u01(g);
+  const Real pinf = r < 0.3 ? 10 * u01(g) : 0;
   s.rho = std::pow(10.0, -2 + 4 * u01(g));
   s.p = std::pow(10.0, -3 + 6 * u01(g));
-  s.rhoe = (s.p + gam * pinf * s.p) / (gam - 1);
-  s.ks = gam * (s.p + pinf * s.p);
+  Real P = pinf * s.p;  // P∞
+  if (r < 0.125) {      // tension
+    P = s.p;
+    s.p = -0.9 * u01(g) * P;
+  }
+  s.rhoe = (s.p + gam * P) / (gam - 1);
+  s.ks = gam * (s.p + P);
   const Real c = std::sqrt(s.ks / s.rho);
   s.un = c * (6 * u01(g) - 3);
   s.ut1 = u01(g) - 0.5;

@@ -35,11 +35,18 @@
 /// Choices:
 ///  - with an exact derivative at hand, the iteration is Newton's (CG's secant exists
 ///    because their W has none), from the acoustic estimate; a step may lower P* by at
-///    most a factor 100, and P* ≥ the floor of pressureFloor();
+///    most a factor 100 in P* − P_o (P_o ≤ 0 the tension offset below), and P* ≥
+///    P_o + pressureFloor();
+///  - a material in tension (P < 0, admitted when ρ𝓔 + P > 0) has a fitted π > 0 and its
+///    curve is defined for P* > −π: the offset P_o = max(−π_L, −π_R) when that is below
+///    −10⁻¹⁰ of the pressure scale, else 0. Below that, π is the round-off of an ideal
+///    gas's fit (π = 0 exactly), and P_o = 0 keeps the iteration of a gas as it was. For a
+///    stiffened gas −π = −P∞, so P* may reach down to just above −P∞ (cavitation there);
 ///  - an expansion keeps W² ≥ ½ρ(γ̂ − 1)P, the P* → 0 value of the ideal gas (π = 0); it
-///    binds only for π < 0, a state softer than an ideal gas;
-///  - convergence: the a-posteriori error of the new Newton iterate, ~ΔP²/P, is ≤ 10⁻⁸ P*,
-///    i.e. |ΔP| ≤ 10⁻⁴ P*: a smooth face needs one step. The two-shock error itself
+///    binds only for π < 0, a state softer than an ideal gas (for π > 0, W² > 0 on the
+///    whole range P* > −π, and the bound, ≤ 0 for P < 0, never binds);
+///  - convergence: the a-posteriori error of the new Newton iterate, ~ΔP²/P, is ≤ 10⁻⁸ of
+///    P* − P_o, i.e. |ΔP| ≤ 10⁻⁴ (P* − P_o): a smooth face needs one step. The two-shock error itself
 ///    (≈ 10⁻³ of P* for Toro's strong rarefactions) and the scheme's truncation error
 ///    are far larger. At most 10 iterations; a solve that hits the cap keeps its last
 ///    iterate (RiemannStar::converged = false);
@@ -100,9 +107,21 @@ inline Real waveW2(const Side& s, Real pstar, bool& floored) {
   return floored ? s.w2min : w2;
 }
 
+/// The tension offset P_o of a face (see the file comment): max(−π_L, −π_R), π = ρc²/γ̂ − P
+/// the fitted stiffened-gas constant, when it is below −10⁻¹⁰ of the pressure scale
+/// P_L + P_R + ρc²_L + ρc²_R; else 0 (a gas, or a state whose π is round-off).
+template <class T>
+inline T tensionOffset(const T& lp, const T& lks, const T& lgam, const T& rp, const T& rks, const T& rgam) {
+  const T ml = lp - lks / lgam, mr = rp - rks / rgam;  // −π of each side
+  const T m = rows::select<T>(ml > mr, ml, mr);
+  return rows::select<T>(m < -1e-10 * (lp + rp + lks + rks), m, T(0));
+}
+
 /// Steps 2–3. P* and u* by Newton's iteration on u*_R(P*) − u*_L(P*) = 0, with
-/// u*_L = u_L − (P* − P_L)/W_L, u*_R = u_R + (P* − P_R)/W_R (eq. 143).
-inline RiemannStar solveStar(const Side& l, const Side& r, Real pfloor) {
+/// u*_L = u_L − (P* − P_L)/W_L, u*_R = u_R + (P* − P_R)/W_R (eq. 143). P* stays above
+/// po + pfloor; po is the tension offset (0 for a gas).
+inline RiemannStar solveStar(const Side& l, const Side& r, Real pfloor, Real po) {
+  pfloor += po;
   // Step 2. The acoustic (linearised) estimate, floored.
   Real p = (r.C * l.p + l.C * r.p + (l.C * r.C) * (l.u - r.u)) / (l.C + r.C);
   if (!(p > pfloor)) p = pfloor;
@@ -123,12 +142,13 @@ inline RiemannStar solveStar(const Side& l, const Side& r, Real pfloor) {
     // Step 3c. The Newton update, with damping of large drops and the floor.
     const Real g = uR - uL;
     Real pNew = p - g / (izL + izR);
-    if (!(pNew >= 0.01 * p)) pNew = 0.01 * p;  // at most a factor 100 down per step
+    if (!(pNew - po >= 0.01 * (p - po))) pNew = po + 0.01 * (p - po);  // at most a factor 100 down
     if (pNew < pfloor) pNew = pfloor;
     const Real dp = pNew - p;
     st.iterations = it;
-    // Step 3d. Convergence: the new iterate's error ~ ΔP²/P* ≤ tol·P*.
-    const bool conv = dp * dp <= kColellaGlazTolerance * pNew * pNew;
+    // Step 3d. Convergence: the new iterate's error ~ ΔP²/P* ≤ tol·(P* − P_o).
+    const Real pe = pNew - po;
+    const bool conv = dp * dp <= kColellaGlazTolerance * pe * pe;
     if (conv || it == kColellaGlazMaxIterations) {
       // u* from both curves linearised to the final P* (symmetric in L, R).
       st.converged = conv;
@@ -148,7 +168,8 @@ inline RiemannStar solveStar(const Side& l, const Side& r, Real pfloor) {
 /// tests and diagnostics). RunError naming both states when one is inadmissible.
 inline RiemannStar colellaGlazStar(const FaceState& L, const FaceState& R) {
   checkFaceStates("Colella-Glaz", L, R);
-  return cg::solveStar(cg::side(L), cg::side(R), pressureFloor(L, R));
+  const cg::Side l = cg::side(L), r = cg::side(R);
+  return cg::solveStar(l, r, pressureFloor(L, R), cg::tensionOffset(l.p, l.ks, l.gam, r.p, r.ks, r.gam));
 }
 
 /// The Godunov flux of the Colella–Glaz solver through a face: the state at ξ = x/t = 0
@@ -159,7 +180,7 @@ inline FaceFlux colellaGlazFlux(const FaceState& L, const FaceState& R) {
   checkFaceStates("Colella-Glaz", L, R);
   const cg::Side l = cg::side(L), r = cg::side(R);
   // Steps 2–3. P*, u*.
-  const RiemannStar st = cg::solveStar(l, r, pressureFloor(L, R));
+  const RiemannStar st = cg::solveStar(l, r, pressureFloor(L, R), cg::tensionOffset(l.p, l.ks, l.gam, r.p, r.ks, r.gam));
   const Real ps = st.p, us = st.u;
 
   // Step 4. The star state of the upwind side (the side the contact leaves behind the
@@ -233,7 +254,7 @@ inline bool firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, 
   auto bad = [i](const FaceStateRows& S, const V& rho, const V& u, const V& p, const V& ks) {
     const V re = load<V>(S.rhoe, i);
     const V sum = rho + u + load<V>(S.ut1, i) + load<V>(S.ut2, i) + re + p + load<V>(S.Q, i) + ks;
-    return stdx::any_of(!(stdx::isfinite(sum) && rho > 0 && re > 0 && p >= 0 && ks > 0));
+    return stdx::any_of(!(stdx::isfinite(sum) && rho > 0 && re > 0 && re + p > 0 && ks > 0));
   };
   const bool inadmissible = bad(L, lrho, lu, lp, lks) || bad(R, rrho, ru, rp, rks);
   const V ltau = 1 / lrho, rtau = 1 / rrho;
@@ -242,7 +263,8 @@ inline bool firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, 
   const V lgam = 1 + lks / (load<V>(L.rhoe, i) + lp), rgam = 1 + rks / (load<V>(R.rhoe, i) + rp);
   const V lb = 0.5 * lrho * (lgam + 1), rb = 0.5 * rrho * (rgam + 1);
   const V lw2min = 0.5 * lrho * (lgam - 1) * lp, rw2min = 0.5 * rrho * (rgam - 1) * rp;
-  const V pfloor = 1e-12 * (lp + rp + lks + rks);  // pressureFloor
+  const V po = tensionOffset<V>(lp, lks, lgam, rp, rks, rgam);
+  const V pfloor = 1e-12 * (lp + rp + lks + rks) + po;  // pressureFloor, above the offset
   V p = (rC * lp + lC * rp + (lC * rC) * (lu - ru)) / (lC + rC);
   p = select<V>(p > pfloor, p, pfloor);
   const V w2Lraw = lC2 + lb * (p - lp), w2Rraw = rC2 + rb * (p - rp);
@@ -256,10 +278,11 @@ inline bool firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, 
   const V izR = select<V>(fR, iwR, 0.5 * iwR * (1 + rC2 * qR));
   const V g = uR - uL;
   V pNew = p - g / (izL + izR);
-  pNew = select<V>(!(pNew >= 0.01 * p), 0.01 * p, pNew);
+  pNew = select<V>(!(pNew - po >= 0.01 * (p - po)), po + 0.01 * (p - po), pNew);
   pNew = select<V>(pNew < pfloor, pfloor, pNew);
   const V dp = pNew - p;
-  const V conv = select<V>(dp * dp <= kColellaGlazTolerance * pNew * pNew, V(1), V(0));
+  const V pe = pNew - po;
+  const V conv = select<V>(dp * dp <= kColellaGlazTolerance * pe * pe, V(1), V(0));
   const V us = 0.5 * ((uL - dp * izL) + (uR + dp * izR));
   for (const auto& [k, v] : {std::pair{0, pNew}, {1, us}, {2, conv}, {3, ltau}, {4, rtau}, {5, lC}, {6, rC},
                              {7, lgam}, {8, rgam}})
@@ -341,7 +364,8 @@ inline void colellaGlazRow(int n, const FaceStateRows& L, const FaceStateRows& R
   for (i = 0; i < n; ++i)
     if (st[2][i] == 0) [[unlikely]] {
       const FaceState l = L.at(i), r = R.at(i);
-      const RiemannStar s = cg::solveStar(cg::side(l), cg::side(r), pressureFloor(l, r));
+      const cg::Side a = cg::side(l), b = cg::side(r);
+      const RiemannStar s = cg::solveStar(a, b, pressureFloor(l, r), cg::tensionOffset(a.p, a.ks, a.gam, b.p, b.ks, b.gam));
       st[0][i] = s.p;
       st[1][i] = s.u;
     }

@@ -160,7 +160,7 @@ inline void fanState(const Side& s, Real sg, Real& rho, Real& u, Real& p) {
 /// (for tests and diagnostics); vacuum: P* = 0, u* the mean of the two fronts.
 /// RunError naming both states when one is inadmissible.
 inline RiemannStar exactIdealGasStar(const FaceState& L, const FaceState& R) {
-  checkFaceStates("exact", L, R);
+  checkFaceStates<PressureRange::kNonNegative>("exact", L, R);
   return exact::solveStar(exact::side(L), exact::side(R), pressureFloor(L, R));
 }
 
@@ -169,7 +169,7 @@ inline RiemannStar exactIdealGasStar(const FaceState& L, const FaceState& R) {
 /// one is inadmissible or when Newton's iteration does not converge.
 inline FaceFlux exactIdealGasFlux(const FaceState& L, const FaceState& R) {
   // Step 1. Validity (one branch) and per-side constants.
-  checkFaceStates("exact", L, R);
+  checkFaceStates<PressureRange::kNonNegative>("exact", L, R);
   const exact::Side l = exact::side(L), r = exact::side(R);
   // Steps 2–3. P*, u*.
   const RiemannStar st = exact::solveStar(l, r, pressureFloor(L, R));

@@ -20,6 +20,7 @@
 /// normal-momentum flux of the star states. It is not a thermodynamic pressure and can
 /// be negative in a strong expansion (e.g. Toro's test 2), where the HLLC flux itself
 /// still keeps ρ and ρ𝓔 positive (Batten et al., SIAM J. Sci. Comput. 18 (1997) 1553).
+/// Nothing here needs P ≥ 0: a material in tension (P < 0, ρc² > 0) is admitted.
 
 #include <algorithm>
 #include <cmath>

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <experimental/simd>
 #include <string>
+#include <type_traits>
 
 #include "core/Error.hpp"
 #include "core/Real.hpp"
@@ -54,16 +55,26 @@ inline FaceFlux physicalFlux(const FaceState& s) {
   return physicalFlux(s.rho, s.un, s.ut1, s.ut2, s.rhoe, s.p, s.Q);
 }
 
-/// True when a face state is admissible for the solvers: every entry finite, ρ > 0,
-/// ρ𝓔 > 0, P ≥ 0, ρc² > 0. (The exact solver's γ = 1 + P/ρ𝓔 needs ρ𝓔 > 0, the
-/// Colella–Glaz fit γ̂ = 1 + ρc²/(ρ𝓔 + P) needs ρ𝓔 + P > 0; an ideal gas has ρ𝓔 > 0
-/// whenever ρc² > 0.) Written without short-circuits so that the caller tests it with
-/// one branch.
+/// What a solver admits of the pressure. The exact polytropic solver needs P ≥ 0 (its γ
+/// is 1 + P/ρ𝓔). Colella–Glaz and HLLC admit a material in tension, P < 0, as long as
+/// ρ𝓔 + P > 0: Colella–Glaz's local stiffened-gas fit γ̂ = 1 + ρc²/(ρ𝓔 + P) needs it
+/// (and then P + π = ρc²/γ̂ > 0), HLLC needs only ρc² > 0. A stiffened gas has
+/// ρ𝓔 + P = γ(P + P∞)/(γ − 1) > 0 for every P > −P∞, its whole admissible range.
+enum class PressureRange {
+  kNonNegative,  ///< P ≥ 0
+  kTension       ///< ρ𝓔 + P > 0 (P may be negative)
+};
+
+/// True when a face state is admissible for a solver of the given range: every entry
+/// finite, ρ > 0, ρ𝓔 > 0, ρc² > 0, and P ≥ 0 or ρ𝓔 + P > 0 (see PressureRange; an ideal
+/// gas has ρ𝓔 > 0 whenever ρc² > 0). Written without short-circuits so that the caller
+/// tests it with one branch.
+template <PressureRange range = PressureRange::kTension>
 inline bool admissible(const FaceState& s) {
   const Real sum = s.rho + s.un + s.ut1 + s.ut2 + s.rhoe + s.p + s.Q + s.ks;
+  const bool pOk = range == PressureRange::kNonNegative ? s.p >= 0 : s.rhoe + s.p > 0;
   return static_cast<bool>(static_cast<int>(std::isfinite(sum)) & static_cast<int>(s.rho > 0) &
-                           static_cast<int>(s.rhoe > 0) & static_cast<int>(s.p >= 0) &
-                           static_cast<int>(s.ks > 0));
+                           static_cast<int>(s.rhoe > 0) & static_cast<int>(pOk) & static_cast<int>(s.ks > 0));
 }
 
 /// A row of n face states in the face frame, one pointer per field (SoA, unit stride):
@@ -88,21 +99,23 @@ inline std::string describeFaceState(const FaceState& s) {
   return buf;
 }
 
-/// Throws the RunError of an inadmissible pair of face states, naming the solver and
-/// both states. Kept out of line of the solvers' fast path.
+/// Throws the RunError of an inadmissible pair of face states, naming the solver, what
+/// it needs and both states. Kept out of line of the solvers' fast path.
 [[noreturn, gnu::cold, gnu::noinline]] inline void throwInadmissibleFaceStates(const char* solver,
+                                                                              PressureRange range,
                                                                               const FaceState& L,
                                                                               const FaceState& R) {
   throw RunError(std::string(solver) +
-                 " Riemann solver: unphysical face state (needs finite values, rho > 0, rhoe > 0, "
-                 "P >= 0, ks > 0): left {" +
+                 " Riemann solver: unphysical face state (needs finite values, rho > 0, rhoe > 0, " +
+                 (range == PressureRange::kNonNegative ? "P >= 0" : "rhoe + P > 0") + ", ks > 0): left {" +
                  describeFaceState(L) + "}, right {" + describeFaceState(R) + "}");
 }
 
 /// The validity check of every solver: one branch on the fast path.
+template <PressureRange range = PressureRange::kTension>
 inline void checkFaceStates(const char* solver, const FaceState& L, const FaceState& R) {
-  if (!(admissible(L) & admissible(R))) [[unlikely]]
-    throwInadmissibleFaceStates(solver, L, R);
+  if (!(admissible<range>(L) & admissible<range>(R))) [[unlikely]]
+    throwInadmissibleFaceStates(solver, range, L, R);
 }
 
 /// SIMD lanes for the row solvers (std::experimental::simd): a row is processed
@@ -122,6 +135,13 @@ inline V select(const typename V::mask_type& m, const V& a, const V& b) {
   return r;
 }
 
+/// The scalar form of select, so that one formula serves a scalar solver and its lanes.
+template <class V>
+  requires std::is_floating_point_v<V>
+inline V select(bool m, const V& a, const V& b) {
+  return m ? a : b;
+}
+
 /// The entries [i, i + V::size()) of a row.
 template <class V>
 inline V load(const Real* p, int i) {
@@ -138,11 +158,12 @@ inline void store(const V& v, Real* p, int i) {
 
 /// The validity check of a row of faces: one pass, then the first bad face is reported
 /// with both of its states.
+template <PressureRange range = PressureRange::kTension>
 inline void checkFaceRows(const char* solver, int n, const FaceStateRows& L, const FaceStateRows& R) {
   int bad = 0;
-  for (int i = 0; i < n; ++i) bad |= static_cast<int>(!(admissible(L.at(i)) & admissible(R.at(i))));
+  for (int i = 0; i < n; ++i) bad |= static_cast<int>(!(admissible<range>(L.at(i)) & admissible<range>(R.at(i))));
   if (bad) [[unlikely]]
-    for (int i = 0; i < n; ++i) checkFaceStates(solver, L.at(i), R.at(i));
+    for (int i = 0; i < n; ++i) checkFaceStates<range>(solver, L.at(i), R.at(i));
 }
 
 /// The small positive floor of P* shared by the solvers: 10⁻¹² of the pressure scale

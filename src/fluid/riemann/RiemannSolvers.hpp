@@ -55,7 +55,8 @@ inline RiemannSolver parseRiemannSolver(std::string_view name) {
 
 /// The Godunov flux of the face problem R(L, R) with the chosen solver, in the face
 /// frame (FaceFlux::f), with the solver's u* and P*. RunError naming both states when
-/// one is inadmissible (ρ ≤ 0, ρ𝓔 ≤ 0, P < 0, ρc² ≤ 0 or not finite).
+/// one is inadmissible (ρ ≤ 0, ρ𝓔 ≤ 0, ρc² ≤ 0 or not finite; ρ𝓔 + P ≤ 0 for Colella–Glaz
+/// and HLLC, which admit a material in tension; P < 0 for the exact polytropic solver).
 inline FaceFlux solveFace(RiemannSolver s, const FaceState& L, const FaceState& R) {
   switch (s) {
     case RiemannSolver::ColellaGlaz:
