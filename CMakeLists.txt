@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(CESF_WERROR "Treat warnings as errors" OFF)
 option(CESF_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 option(CESF_NATIVE "Compile for the building machine's processor (-march=native: wider SIMD)" ON)
+option(CESF_SANITIZE "AddressSanitizer and UndefinedBehaviorSanitizer, and the CESF_DEBUG checks" OFF)
 
 add_compile_options(-Wall -Wextra)
 # No code reads errno or floating-point exception flags: without errno, sqrt is one
@@ -30,9 +31,18 @@ endif()
 if(CESF_WERROR)
   add_compile_options(-Werror)
 endif()
-# The debug checks (CESF_ASSERT, the bounds checks of ArrayView and FArray) in the Debug
-# build type; Release compiles them out.
-add_compile_definitions($<$<CONFIG:Debug>:CESF_DEBUG>)
+# The debug checks (CESF_ASSERT, the bounds checks of ArrayView and FArray, libstdc++'s
+# container assertions) are on in the Debug build type and with CESF_SANITIZE; Release
+# compiles them out. `make test-debug` uses both (the Makefile sets its optimization level).
+# A UBSan report stops the program (no recovery), so that a test fails on it.
+if(CESF_SANITIZE)
+  set(CESF_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${CESF_SANITIZE_FLAGS})
+  add_link_options(${CESF_SANITIZE_FLAGS})
+  add_compile_definitions(CESF_DEBUG _GLIBCXX_ASSERTIONS)
+else()
+  add_compile_definitions($<$<CONFIG:Debug>:CESF_DEBUG> $<$<CONFIG:Debug>:_GLIBCXX_ASSERTIONS>)
+endif()
 
 # --- Dependencies (Debian packages; see deps/debian-packages.txt) -------------
 find_package(MPI REQUIRED COMPONENTS C CXX)

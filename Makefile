@@ -1,11 +1,12 @@
 # Thin front end to CMake. The README's two commands: `make run` and `make test`.
 BUILD    ?= build
+BUILD_DEBUG ?= build-debug
 JOBS     ?= $(shell nproc)
 DECK     ?= examples/advection-2d.toml
 CMAKE_FLAGS ?=
 STAMP    := $(BUILD)/.deps-ok
 
-.PHONY: all deps build run test verify figures bench clean docs-deck-reference
+.PHONY: all deps build run test test-debug verify figures bench clean docs-deck-reference
 
 all: build
 
@@ -13,9 +14,9 @@ all: build
 deps:
 	@scripts/deps.sh
 
-$(STAMP): deps/debian-packages.txt
+%/.deps-ok: deps/debian-packages.txt
 	@scripts/deps.sh --check 2>/dev/null || scripts/deps.sh
-	@mkdir -p $(BUILD) && touch $@
+	@mkdir -p $(@D) && touch $@
 
 $(BUILD)/build.ninja: $(STAMP) CMakeLists.txt
 	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS)
@@ -29,6 +30,21 @@ run: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The debug build in $(BUILD_DEBUG)/: AddressSanitizer, UndefinedBehaviorSanitizer and
+# the CESF_DEBUG checks (bounds-checked ArrayView and FArray, CESF_ASSERT; no benchmarks),
+# then every test but the quick verification sets, which take over 20 minutes under the
+# sanitizers and run the numerics the unit tests cover. DEBUG_OPT: the optimization
+# level (-O1 builds and tests faster than -Og). DEBUG_TESTS: ctest's test selection.
+DEBUG_OPT   ?= -O1
+DEBUG_TESTS ?= -E '^verify_quick_'
+$(BUILD_DEBUG)/build.ninja: $(BUILD_DEBUG)/.deps-ok CMakeLists.txt
+	cmake -S . -B $(BUILD_DEBUG) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCESF_SANITIZE=ON -DCESF_BUILD_BENCH=OFF \
+	  "-DCMAKE_CXX_FLAGS_DEBUG=-g1 $(DEBUG_OPT)" "-DCMAKE_C_FLAGS_DEBUG=-g1 $(DEBUG_OPT)" $(CMAKE_FLAGS)
+
+test-debug: $(BUILD_DEBUG)/build.ninja
+	cmake --build $(BUILD_DEBUG) -j $(JOBS)
+	cd $(BUILD_DEBUG) && ctest --output-on-failure -j $(JOBS) $(DEBUG_TESTS)
 
 # Run every registered verification problem's full set; report in $(BUILD)/verify/.
 # VERIFY_ARGS passes options through, e.g. VERIFY_ARGS="--only shock-tubes" or "--quick".
