@@ -38,7 +38,7 @@
 ///    most a factor 100 in P* − P_o (P_o ≤ 0 the tension offset below), and P* ≥
 ///    P_o + pressureFloor();
 ///  - a material in tension (P < 0, admitted when ρ𝓔 + P > 0) has a fitted π > 0 and its
-///    curve is defined for P* > −π: the offset P_o = max(−π_L, −π_R) when that is below
+///    curve is defined for P* > −π: the offset P_o = max(−π_L, −π_R) when both are below
 ///    −10⁻¹⁰ of the pressure scale, else 0. Below that, π is the round-off of an ideal
 ///    gas's fit (π = 0 exactly), and P_o = 0 keeps the iteration of a gas as it was. For a
 ///    stiffened gas −π = −P∞, so P* may reach down to just above −P∞ (cavitation there);
@@ -108,13 +108,26 @@ inline Real waveW2(const Side& s, Real pstar, bool& floored) {
 }
 
 /// The tension offset P_o of a face (see the file comment): max(−π_L, −π_R), π = ρc²/γ̂ − P
-/// the fitted stiffened-gas constant, when it is below −10⁻¹⁰ of the pressure scale
-/// P_L + P_R + ρc²_L + ρc²_R; else 0 (a gas, or a state whose π is round-off).
-template <class T>
-inline T tensionOffset(const T& lp, const T& lks, const T& lgam, const T& rp, const T& rks, const T& rgam) {
-  const T ml = lp - lks / lgam, mr = rp - rks / rgam;  // −π of each side
-  const T m = rows::select<T>(ml > mr, ml, mr);
-  return rows::select<T>(m < -1e-10 * (lp + rp + lks + rks), m, T(0));
+/// the fitted stiffened-gas constant, when both are below −10⁻¹⁰ of the pressure scale
+/// P_L + P_R + ρc²_L + ρc²_R; else 0 (a gas, or a state whose π is round-off). The test is
+/// made on −π γ̂ = P γ̂ − ρc² (γ̂ > 0), so that a gas pays no division.
+inline Real tensionOffset(Real lp, Real lks, Real lgam, Real rp, Real rks, Real rgam) {
+  const Real thr = -1e-10 * (lp + rp + lks + rks);
+  const Real ml = lp * lgam - lks, mr = rp * rgam - rks;  // −π γ̂ of each side
+  if (!(ml < thr * lgam && mr < thr * rgam)) return 0;
+  const Real a = ml / lgam, b = mr / rgam;
+  return a > b ? a : b;
+}
+
+/// tensionOffset for the lanes of V (the same operations, lane by lane).
+template <class V>
+inline V tensionOffsetLanes(const V& lp, const V& lks, const V& lgam, const V& rp, const V& rks, const V& rgam) {
+  const V thr = -1e-10 * (lp + rp + lks + rks);
+  const V ml = lp * lgam - lks, mr = rp * rgam - rks;
+  const auto stiff = (ml < thr * lgam) && (mr < thr * rgam);
+  if (!std::experimental::any_of(stiff)) return V(0);
+  const V a = ml / lgam, b = mr / rgam;
+  return rows::select<V>(stiff, rows::select<V>(a > b, a, b), V(0));
 }
 
 /// Steps 2–3. P* and u* by Newton's iteration on u*_R(P*) − u*_L(P*) = 0, with
@@ -263,7 +276,7 @@ inline bool firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, 
   const V lgam = 1 + lks / (load<V>(L.rhoe, i) + lp), rgam = 1 + rks / (load<V>(R.rhoe, i) + rp);
   const V lb = 0.5 * lrho * (lgam + 1), rb = 0.5 * rrho * (rgam + 1);
   const V lw2min = 0.5 * lrho * (lgam - 1) * lp, rw2min = 0.5 * rrho * (rgam - 1) * rp;
-  const V po = tensionOffset<V>(lp, lks, lgam, rp, rks, rgam);
+  const V po = tensionOffsetLanes<V>(lp, lks, lgam, rp, rks, rgam);
   const V pfloor = 1e-12 * (lp + rp + lks + rks) + po;  // pressureFloor, above the offset
   V p = (rC * lp + lC * rp + (lC * rC) * (lu - ru)) / (lC + rC);
   p = select<V>(p > pfloor, p, pfloor);

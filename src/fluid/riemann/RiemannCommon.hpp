@@ -15,7 +15,6 @@
 #include <cstdio>
 #include <experimental/simd>
 #include <string>
-#include <type_traits>
 
 #include "core/Error.hpp"
 #include "core/Real.hpp"
@@ -133,13 +132,6 @@ inline V select(const typename V::mask_type& m, const V& a, const V& b) {
   V r = b;
   stdx::where(m, r) = a;
   return r;
-}
-
-/// The scalar form of select, so that one formula serves a scalar solver and its lanes.
-template <class V>
-  requires std::is_floating_point_v<V>
-inline V select(bool m, const V& a, const V& b) {
-  return m ? a : b;
 }
 
 /// The entries [i, i + V::size()) of a row.
