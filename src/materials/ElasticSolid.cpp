@@ -181,6 +181,14 @@ Mat3 ElasticPlasticSolid::stress(const SolidState& s) const {
   return sigma;
 }
 
+// ∂/∂𝓔 of stress() at fixed (g, Fᵖ, κ): −ρ̃ γ ∂𝓔_t/∂𝓔 I with ∂𝓔_t/∂𝓔 = 1 (eq. 121).
+Mat3 ElasticPlasticSolid::stressEnergyDerivative(const SolidState& s) const {
+  checkSolidState(s, kModel);
+  const Real J = elasticDeformation(s.g, s.Fp).determinant();  // det Fᵉ = ρ₀/ρ̃ (eqs. 96a, 108c)
+  const Real rhoT = p_.rho0 / J;
+  return (-rhoT * kernels::gruneisen(p_, std::cbrt(J))) * Mat3::Identity();  // eqs. (111)–(112)
+}
+
 Mat3 ElasticPlasticSolid::stressAtEntropy(const Mat3& g, const Mat3& Fp, Real dS) const {
   const Mat3 Fe = elasticDeformation(g, Fp);
   if (!(Fe.allFinite() && Fe.determinant() > 0.0 && std::isfinite(dS)))

@@ -81,6 +81,11 @@ class ElasticPlasticSolid final : public SolidModel {
   ///     + ½(G − ρ dG/dρ) W I,   W = βĪ₁ + (1−β)Ī₂ − 3.
   /// RunError naming the state when it is invalid.
   Mat3 stress(const SolidState& s) const override;
+  /// ∂σ/∂𝓔 at fixed g, Fᵖ, κ = −ρ̃ γ(ρ̃) I, ρ̃ = ρ₀ det(Fᵖ g): in the stress above only
+  /// the thermal energy 𝓔_t = 𝓔 − 𝓔_h − 𝓔_s − 𝓔_w (eq. 121) depends on 𝓔 at fixed
+  /// (g, Fᵖ, κ), with ∂𝓔_t/∂𝓔 = 1, and it enters through the Mie–Grüneisen pressure
+  /// ρ̃ γ 𝓔_t (eqs. 111–112). RunError naming the state when it is invalid.
+  Mat3 stressEnergyDerivative(const SolidState& s) const override;
   /// Stress as a function of (g, Fᵖ, S − S₀) (fixed entropy), for derivative checks.
   Mat3 stressAtEntropy(const Mat3& g, const Mat3& Fp, Real dS) const;
   /// P = −⅓ tr σ (§5.1).

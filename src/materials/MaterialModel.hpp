@@ -98,6 +98,9 @@ class SolidModel {
   virtual Real referenceDensity() const = 0;
   /// Cauchy stress σ (eq. 101).
   virtual Mat3 stress(const SolidState& s) const = 0;
+  /// ∂σ/∂𝓔 at fixed g, Fᵖ and κ: the change of the stress with the specific internal
+  /// energy 𝓔 (the ∂σe_n/∂𝓔 of the source b_n, eq. 137), entry (μ, β) = ∂σ_μβ/∂𝓔.
+  virtual Mat3 stressEnergyDerivative(const SolidState& s) const = 0;
   /// Temperature (eq. 122 for the isotropic solid).
   virtual Real temperature(const SolidState& s) const = 0;
   /// The acoustic tensor 𝒜_nn (eq. 135) for unit direction n.

@@ -80,6 +80,39 @@ TEST_CASE("solid: closed-form stress equals the thermodynamic derivative of eq. 
   CHECK(n == 60);
 }
 
+TEST_CASE("solid: d sigma / d e at fixed g, Fp, kappa is -rho gamma I (source b_n of eq. 137)", "[materials][solid]") {
+  const ElasticPlasticSolid cu(copperSolid());
+  const SolidParams& p = cu.params();
+  // The stress is affine in 𝓔 at fixed (g, Fᵖ, κ) (only 𝓔_t = 𝓔 − 𝓔_h − 𝓔_s − 𝓔_w, eq. 121,
+  // depends on it), so a central difference has no truncation error (its h² σ_𝓔𝓔𝓔/6 is 0)
+  // and its error is the round-off of the two stresses over 2h: ≤ 16 ε σ_scale / h with
+  // σ_scale = K₀S + 4G₀/3 + |σ| (the hydrostat's 3K₀S(1 − x) cancels in 1 − x, as in the
+  // acoustic tests). h = 1e-3 kJ/g: the bound is ≈ 1e-9 GPa/(kJ/g), 1e-10 of ρ̃γ ≈ 17.5.
+  const double h = 1e-3;
+  int n = 0;
+  for (double r : {0.7, 1.0, 1.4})
+    for (double shear : {0.0, 0.2})
+      for (double plastic : {0.0, 0.15}) {
+        const SolidState s = makeState(cu, deformation(r, shear), plasticDeformation(plastic), 0.3, 2e-4);
+        SolidState sp = s, sm = s;
+        sp.e += h;
+        sm.e -= h;
+        const Mat3 fd = (cu.stress(sp) - cu.stress(sm)) / (2 * h);
+        const Mat3 dsde = cu.stressEnergyDerivative(s);
+        const double sscale = p.K0S + 4 * p.G0 / 3 + cu.stress(s).cwiseAbs().maxCoeff();
+        const double bound = 16 * kEps * sscale / h;
+        INFO("rho/rho0 = " << r << ", shear = " << shear << ", plastic = " << plastic << "\nfd = " << fd
+                           << "\ndsde = " << dsde);
+        CHECK((fd - dsde).cwiseAbs().maxCoeff() <= bound);
+        // −ρ̃ γ(ρ̃) I with ρ̃ = ρ₀ det(Fᵖ g) (eqs. 96a, 111–112): the same numbers up to the
+        // round-off of a determinant and a cube root (a few ε relative).
+        const double rhoT = p.rho0 * (s.Fp * s.g).determinant();
+        CHECK((dsde + rhoT * cu.gruneisen(rhoT) * Mat3::Identity()).norm() <= 1e-14 * rhoT * p.gamma0 * 3);
+        ++n;
+      }
+  CHECK(n == 12);
+}
+
 TEST_CASE("solid: reference state has zero stress and recovers K0S and G0", "[materials]") {
   const ElasticPlasticSolid cu(copperSolid());
   const SolidParams& p = cu.params();
