@@ -1,6 +1,7 @@
 // Material-model kernels on one core: stress evaluations (eq. 101), acoustic-tensor
 // eigen-decompositions (eqs. 135, 139) and plastic returns (eqs. 118–120) per second,
-// for the copper preset over a set of compressed, sheared and plastically deformed states.
+// for the copper preset over a set of compressed, sheared and plastically deformed states;
+// and the solid's characteristic decomposition (eqs. 134, 138) per cell and direction.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -8,6 +9,7 @@
 #include "materials/ElasticSolid.hpp"
 #include "materials/IdealGas.hpp"
 #include "materials/Presets.hpp"
+#include "solid/SolidEigen.hpp"
 
 using namespace cesf;
 using namespace cesf::materials;
@@ -59,6 +61,38 @@ void BM_AcousticModes(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<long>(state.iterations()));
 }
 BENCHMARK(BM_AcousticModes);
+
+/// The per-cell wave data of a direction (σ e_d, acoustic decomposition, speeds), eq. (139).
+void BM_SolidMakeWaves(benchmark::State& state) {
+  const ElasticPlasticSolid cu(copperSolid());
+  const auto v = states(cu, 0.01);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solid::makeWaves(cu, v[i & 63], static_cast<int>(i % 3)));
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<long>(state.iterations()));
+}
+BENCHMARK(BM_SolidMakeWaves);
+
+/// Wave amplitudes α = L dq and back, dq = X α (eq. 138), of one cell: the closed forms
+/// the tracing applies per cell and direction.
+void BM_SolidAmplitudesSynthesize(benchmark::State& state) {
+  const ElasticPlasticSolid cu(copperSolid());
+  const auto v = states(cu, 0.01);
+  std::vector<solid::SolidWaves> w;
+  for (std::size_t k = 0; k < v.size(); ++k) w.push_back(solid::makeWaves(cu, v[k], static_cast<int>(k % 3)));
+  Real dq[solid::kNumPrim], alpha[solid::kNumWaves];
+  for (int c = 0; c < solid::kNumPrim; ++c) dq[c] = 1e-3 * (c + 1);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    solid::amplitudes(w[i++ & 63], dq, alpha);
+    solid::synthesize(w[i & 63], alpha, dq);
+    benchmark::DoNotOptimize(dq);
+  }
+  state.SetItemsProcessed(static_cast<long>(state.iterations()));
+}
+BENCHMARK(BM_SolidAmplitudesSynthesize);
 
 /// Bulk modulus of eqs. (155)–(156): 9 complex-step stress evaluations and a 6×6 inverse.
 void BM_BulkModulus(benchmark::State& state) {
