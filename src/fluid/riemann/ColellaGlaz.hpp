@@ -276,8 +276,12 @@ inline bool firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, 
   const V lgam = 1 + lks / (load<V>(L.rhoe, i) + lp), rgam = 1 + rks / (load<V>(R.rhoe, i) + rp);
   const V lb = 0.5 * lrho * (lgam + 1), rb = 0.5 * rrho * (rgam + 1);
   const V lw2min = 0.5 * lrho * (lgam - 1) * lp, rw2min = 0.5 * rrho * (rgam - 1) * rp;
+  // The tension offset; its operations only where a lane has one (po = 0 leaves every
+  // value as without them, so both branches give the scalar solver's bits).
   const V po = tensionOffsetLanes<V>(lp, lks, lgam, rp, rks, rgam);
-  const V pfloor = 1e-12 * (lp + rp + lks + rks) + po;  // pressureFloor, above the offset
+  const bool tension = stdx::any_of(po != 0);
+  V pfloor = 1e-12 * (lp + rp + lks + rks);  // pressureFloor
+  if (tension) pfloor += po;
   V p = (rC * lp + lC * rp + (lC * rC) * (lu - ru)) / (lC + rC);
   p = select<V>(p > pfloor, p, pfloor);
   const V w2Lraw = lC2 + lb * (p - lp), w2Rraw = rC2 + rb * (p - rp);
@@ -291,10 +295,13 @@ inline bool firstIterate(int i, const FaceStateRows& L, const FaceStateRows& R, 
   const V izR = select<V>(fR, iwR, 0.5 * iwR * (1 + rC2 * qR));
   const V g = uR - uL;
   V pNew = p - g / (izL + izR);
-  pNew = select<V>(!(pNew - po >= 0.01 * (p - po)), po + 0.01 * (p - po), pNew);
+  if (tension)
+    pNew = select<V>(!(pNew - po >= 0.01 * (p - po)), po + 0.01 * (p - po), pNew);
+  else
+    pNew = select<V>(!(pNew >= 0.01 * p), 0.01 * p, pNew);
   pNew = select<V>(pNew < pfloor, pfloor, pNew);
   const V dp = pNew - p;
-  const V pe = pNew - po;
+  const V pe = tension ? V(pNew - po) : pNew;
   const V conv = select<V>(dp * dp <= kColellaGlazTolerance * pe * pe, V(1), V(0));
   const V us = 0.5 * ((uL - dp * izL) + (uR + dp * izR));
   for (const auto& [k, v] : {std::pair{0, pNew}, {1, us}, {2, conv}, {3, ltau}, {4, rtau}, {5, lC}, {6, rC},
