@@ -83,6 +83,14 @@ struct FlatteningParams {
 template <int D>
 void flattening(const Box<D>& cells, ConstView q, ConstView aux, View chi, const FlatteningParams& p);
 
+/// The same χ from any rows: P is component pc of pv, u_e component uc + e of uv (both on
+/// `cells` grown by 3 in e, with the same strides), K_S of direction e component
+/// kc + kcStep·e of kv (on `cells` grown by 1). `flattening` is this with the fluid's
+/// components (kcStep = 0); the solid passes −tr σ/3, v_e and ρλ₀² of direction e.
+template <int D>
+void flatteningFrom(const Box<D>& cells, ConstView pv, int pc, ConstView uv, int uc, ConstView kv, int kc, int kcStep,
+                    View chi, const FlatteningParams& p);
+
 /// The time-centred face states of direction d (0 <= d < D) for every cell c of
 /// `cells`, all kNumPrim components:
 ///   qm(c) = q_{R,c−½}^{n+½}, the state at the LOW d-face of c (the right state of that face),

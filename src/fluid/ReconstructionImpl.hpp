@@ -83,7 +83,8 @@ inline void chiTildeRow(const Real* P, const Real* u, const Real* ks, std::ptrdi
 }  // namespace recon
 
 template <int D>
-void flattening(const Box<D>& cells, ConstView q, ConstView aux, View chi, const FlatteningParams& p) {
+void flatteningFrom(const Box<D>& cells, ConstView pv, int pc, ConstView uv, int uc, ConstView kv, int kc, int kcStep,
+                    View chi, const FlatteningParams& p) {
   using namespace recon;
   if (cells.empty()) return;
   int lo[3], hi[3];
@@ -101,18 +102,20 @@ void flattening(const Box<D>& cells, ConstView q, ConstView aux, View chi, const
     int ql[3], qh[3], al[3], ah[3];
     grownBounds(cells, e, kFlatteningGhost, ql, qh);
     grownBounds(cells, e, kFlatteningAuxGhost, al, ah);
-    CESF_REQUIRE(holds(q, ql, qh, kNumPrim), "flattening: q must hold the cells grown by 3");
-    CESF_REQUIRE(holds(aux, al, ah, AKS + 1), "flattening: aux must hold the cells grown by 1");
+    CESF_REQUIRE(holds(pv, ql, qh, pc + 1) && holds(uv, ql, qh, uc + e + 1),
+                 "flattening: P and u must hold the cells grown by 3");
+    CESF_REQUIRE(holds(kv, al, ah, kc + kcStep * e + 1), "flattening: K_S must hold the cells grown by 1");
     // Step 2. χ̃_e (eqs. 74–77) on the cells grown by 1 in e, into scratch laid out on
     // that region (nx × ny × nz, i fastest).
     const int nx = ah[0] - al[0] + 1, ny = ah[1] - al[1] + 1, nz = ah[2] - al[2] + 1;
     const std::ptrdiff_t xj = nx, xk = std::ptrdiff_t(nx) * ny;
     Real* X = scratch(std::size_t(xk) * nz, 0);
-    const std::ptrdiff_t oq = stride(q, e);
+    CESF_REQUIRE(stride(pv, e) == stride(uv, e), "flattening: P and u must have the same strides");
+    const std::ptrdiff_t oq = stride(pv, e);
     for (int k = al[2]; k <= ah[2]; ++k)
       for (int j = al[1]; j <= ah[1]; ++j)
-        chiTildeRow(rowAt(q, al[0], j, k, QPRES), rowAt(q, al[0], j, k, QU + e), rowAt(aux, al[0], j, k, AKS), oq, p,
-                    X + (j - al[1]) * xj + (k - al[2]) * xk, nx);
+        chiTildeRow(rowAt(pv, al[0], j, k, pc), rowAt(uv, al[0], j, k, uc + e), rowAt(kv, al[0], j, k, kc + kcStep * e),
+                    oq, p, X + (j - al[1]) * xj + (k - al[2]) * xk, nx);
     // Step 3. Eq. (78): χ = min over c − e, c, c + e of χ̃_e (and over e, by repetition).
     const std::ptrdiff_t ox = e == 0 ? 1 : (e == 1 ? xj : xk);
     for (int k = lo[2]; k <= hi[2]; ++k)
@@ -122,6 +125,11 @@ void flattening(const Box<D>& cells, ConstView q, ConstView aux, View chi, const
         for (int i = 0; i < ni; ++i) c[i] = vmin(c[i], vmin(x[i - ox], vmin(x[i], x[i + ox])));
       }
   }
+}
+
+template <int D>
+void flattening(const Box<D>& cells, ConstView q, ConstView aux, View chi, const FlatteningParams& p) {
+  flatteningFrom<D>(cells, q, QPRES, q, QU, aux, AKS, 0, chi, p);
 }
 
 template <int D>
