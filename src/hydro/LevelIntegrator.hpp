@@ -39,7 +39,9 @@ class LevelIntegrator {
   /// deterministic global minimum. The unsplit CTU is stable for CFL ≤ 1 in this measure.
   Real stableDt(const LevelData<D>& U, Real cfl) const;
 
-  /// Neighbours and periodic images, then the physical boundaries (timed as "exchange").
+  /// Neighbours and periodic images, then the physical boundaries (timed as "exchange"),
+  /// of U and of the carried fields (with the Physics' `carriedParities()` if it has
+  /// them, else as scalars).
   void fillGhosts(LevelData<D>& U);
 
   /// One step of length dt: ghost filling, then eqs. (53)–(63) on every local box. With
@@ -66,6 +68,7 @@ class LevelIntegrator {
  private:
   const Physics& phys_;
   const PhysBC<D>& bc_;
+  PhysBC<D> carriedBC_;  ///< U's boundary kinds with the carried fields' parities
   bool split_;
   UnsplitGodunov<D, Physics> ctu_;
   std::unique_ptr<LevelData<D>> carried_;

@@ -26,10 +26,32 @@ void collectively(F&& f) {
   if (mpi::allSumInt(bad) > 0) throw RunError(bad ? msg : std::string("another rank failed (see its message)"));
 }
 
+namespace detail {
+
+/// The carried fields' parities: the Physics' `carriedParities()` when it has one, else
+/// every field a scalar.
+template <class Physics>
+std::vector<Parity> carriedParities() {
+  if constexpr (requires { Physics::carriedParities(); })
+    return Physics::carriedParities();
+  else
+    return std::vector<Parity>(Physics::kNumCarried, Parity::scalar());
+}
+
+/// The boundary conditions of the carried fields: U's kinds with their parities.
+template <int D, class Physics>
+PhysBC<D> carriedBC(const PhysBC<D>& bc) {
+  std::array<std::array<BCKind, 2>, D> k;
+  for (int d = 0; d < D; ++d) k[d] = {bc.kind(d, 0), bc.kind(d, 1)};
+  return PhysBC<D>(k, carriedParities<Physics>());
+}
+
+}  // namespace detail
+
 template <int D, class Physics>
   requires GodunovPhysics<Physics, D>
 LevelIntegrator<D, Physics>::LevelIntegrator(const Physics& phys, const PhysBC<D>& bc, bool split)
-    : phys_(phys), bc_(bc), split_(split), ctu_(phys) {}
+    : phys_(phys), bc_(bc), carriedBC_(detail::carriedBC<D, Physics>(bc)), split_(split), ctu_(phys) {}
 
 template <int D, class Physics>
   requires GodunovPhysics<Physics, D>
@@ -49,7 +71,10 @@ void LevelIntegrator<D, Physics>::fillGhosts(LevelData<D>& U) {
   Stopwatch sw;
   U.exchange();
   bc_.fill(U);
-  if (carried_) carried_->exchange();
+  if (carried_) {
+    carried_->exchange();
+    carriedBC_.fill(*carried_);
+  }
   ctu_.timers().exchange += sw.lap();
 }
 
