@@ -8,6 +8,7 @@
 #include "PointState.hpp"
 #include "Riemann.hpp"
 #include "SolidCurve.hpp"
+#include "solid_test_helpers.hpp"
 #include "materials/ElasticSolid.hpp"
 #include "materials/Presets.hpp"
 #include "solid/riemann/LinearStick.hpp"
@@ -18,19 +19,8 @@ namespace ref = cesf::reference;
 
 namespace {
 
-ref::MaterialSpec copperSpec() {
-  ref::MaterialSpec m;
-  m.kind = ref::MaterialSpec::Kind::Solid;
-  m.name = "copper";
-  m.solid = materials::copperSolid();
-  return m;
-}
-
-/// Copper with g = gScale·I (isotropically compressed for gScale > 1), velocity v, at the
-/// reference entropy.
-ref::PointState copperAt(Real gScale, const Vec3& v) {
-  return ref::solidStateZeroThermal(materials::copperSolid(), v, gScale * Mat3::Identity(), Mat3::Identity(), 0.0);
-}
+using testing::copperAt;
+using testing::copperSpec;
 
 /// The face side of a state for faces normal to x.
 AcousticSide side(const materials::ElasticPlasticSolid& m, const ref::PointState& s) {

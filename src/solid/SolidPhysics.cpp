@@ -1,0 +1,212 @@
+/// \file SolidPhysics.cpp
+/// \brief The row and state hooks of SolidPhysics: the transverse correction, the face
+/// fluxes of eq. (93) from the stick solution, conversions, parities.
+
+#include "solid/SolidPhysics.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/Error.hpp"
+#include "materials/AcousticTensor.hpp"
+#include "solid/SolidEigen.hpp"
+#include "solid/SolidPhysicsImpl.hpp"
+#include "solid/riemann/LinearStick.hpp"
+
+namespace cesf::solid {
+
+const char* solidReconstructionName(SolidReconstruction r) {
+  return r == SolidReconstruction::Godunov ? "godunov" : "plm";
+}
+
+SolidReconstruction parseSolidReconstruction(const std::string& name) {
+  for (SolidReconstruction r : {SolidReconstruction::Godunov, SolidReconstruction::PLM})
+    if (name == solidReconstructionName(r)) return r;
+  throw InputError("unknown solid reconstruction \"" + name + "\": allowed \"godunov\", \"plm\"");
+}
+
+void solidAux(const materials::ElasticPlasticSolid& m, const materials::SolidState& s, int dims, Real* a,
+              std::ptrdiff_t stride) {
+  const Mat3 sig = m.stress(s);  // eq. (101)
+  storeMat3(sig, a + ASIG * stride, stride);
+  a[APRES * stride] = -sig.trace() / 3;
+  for (int d = 0; d < 3; ++d) {
+    const int o = AWAVE + 12 * d;
+    if (d >= dims) {  // a direction without cells: no waves are needed
+      a[(AKS + d) * stride] = 0;
+      for (int c = 0; c < 12; ++c) a[(o + c) * stride] = 0;
+      continue;
+    }
+    Vec3 n = Vec3::Zero();
+    n(d) = 1;
+    const materials::AcousticModes md = m.acousticModes(s, n);  // eq. (139)
+    if (!(md.speeds(2) > 0))
+      throw RunError(fmt::format("solid: the acoustic tensor of direction {} is not positive definite "
+                                 "(speeds {}): {}",
+                                 d, materials::formatVec3(md.speeds), materials::describe(s)));
+    storeVec3(md.speeds, a + o * stride, stride);
+    storeMat3(md.vectors, a + (o + 3) * stride, stride);
+    a[(AKS + d) * stride] = s.rho * md.speeds(0) * md.speeds(0);
+  }
+}
+
+SolidPhysics::SolidPhysics(std::shared_ptr<const materials::ElasticPlasticSolid> model, SolidOptions opt)
+    : model_(std::move(model)), opt_(opt) {
+  CESF_REQUIRE(model_ != nullptr, "SolidPhysics: needs a material model");
+  opt_.flattening.validate();
+  if (!(opt_.detgRelaxation >= 0 && opt_.detgRelaxation <= 1))
+    throw InputError(fmt::format("solid det g relaxation {} is outside [0, 1]", opt_.detgRelaxation));
+  // The placeholder: the reference state at rest, at the energy of zero stress.
+  materials::SolidState s;
+  s.rho = model_->referenceDensity();
+  s.e = model_->energyWithZeroThermal(s.g, s.Fp, 0.0);
+  solidAux(*model_, s, 3, placeholderA_);
+  storePrimitive(s, loadVec3(placeholderA_ + ASIG), placeholderQ_);
+}
+
+void SolidPhysics::primToCons(const Real* q, Real* U) const {
+  const Real rho = q[QRHO];
+  Real v2 = 0;
+  for (int c = 0; c < 3; ++c) {
+    U[UMX + c] = rho * q[QU + c];
+    v2 += q[QU + c] * q[QU + c];
+  }
+  U[URHO] = rho;
+  U[UENER] = rho * (q[QE] + 0.5 * v2);  // eq. (99)
+  for (int c = 0; c < 9; ++c) {
+    U[UG + c] = q[QG + c];
+    U[UFP + c] = rho * q[QFP + c];
+  }
+  U[URHOK] = rho * q[QK];
+}
+
+void SolidPhysics::placeholder(Real* q, Real* a) const {
+  for (int c = 0; c < kNumPrim; ++c) q[c] = placeholderQ_[c];
+  for (int c = 0; c < kNumAux; ++c) a[c] = placeholderA_[c];
+}
+
+std::vector<Parity> SolidPhysics::parities() {
+  std::vector<Parity> p(kNumCons, Parity::scalar());
+  for (int a = 0; a < 3; ++a) p[UMX + a] = Parity::vector(a);
+  for (int beta = 0; beta < 3; ++beta)
+    for (int mu = 0; mu < 3; ++mu) {
+      p[UG + tensorEntry(mu, beta)] = Parity::tensor(mu, beta);
+      p[UFP + tensorEntry(mu, beta)] = Parity::tensor(mu, beta);
+    }
+  return p;
+}
+
+std::vector<Parity> SolidPhysics::carriedParities() {
+  std::vector<Parity> p(kNumCarried, Parity::scalar());
+  for (int beta = 0; beta < 3; ++beta)
+    for (int mu = 0; mu < 3; ++mu) p[CH + tensorEntry(mu, beta)] = Parity::tensor(mu, beta);
+  return p;
+}
+
+void SolidPhysics::correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& /*a*/,
+                              const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
+  const materials::ElasticPlasticSolid& m = *model_;
+  for (int i = 0; i < n; ++i) {
+    Real qi[kNumPrim], U[kNumCons];
+    for (int c = 0; c < kNumPrim; ++c) qi[c] = q[c][i];
+    // Step 1. U of the traced state plus the transverse increments (eqs. 56, 58).
+    primToCons(qi, U);
+    for (int c = 0; c < kNumCons; ++c) U[c] += dU[c][i];
+    // Step 2. Back to primitives, the stress recomputed from the model; the traced state
+    // is kept where the corrected one is not admissible (ρ, det g, det Fᵖ, 𝓔 finite).
+    bool ok = U[URHO] > 0 && std::isfinite(U[URHO]);
+    Real out[kNumPrim];
+    if (ok) {
+      materials::SolidState s;
+      s.rho = U[URHO];
+      const Real inv = 1 / s.rho;
+      for (int c = 0; c < 3; ++c) s.v(c) = U[UMX + c] * inv;
+      s.e = U[UENER] * inv - 0.5 * s.v.squaredNorm();
+      for (int c = 0; c < 9; ++c) {
+        s.g.data()[c] = U[UG + c];
+        s.Fp.data()[c] = U[UFP + c] * inv;
+      }
+      s.kappa = U[URHOK] * inv;
+      ok = std::isfinite(s.e) && s.g.determinant() > 0 && s.Fp.determinant() > 0;
+      if (ok) {
+        try {
+          const Mat3 sig = m.stress(s);
+          storePrimitive(s, sig.col(d), out);
+          ok = detail::admissiblePrimitive(out);
+        } catch (const RunError&) {
+          ok = false;  // the model refuses the state (e.g. an energy below the cold curve)
+        }
+      }
+    }
+    for (int c = 0; c < kNumPrim; ++c) qOut[c][i] = ok ? out[c] : qi[c];
+  }
+}
+
+void SolidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
+                           const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
+                           const hydro::RowsOut<kNumCons>& F) const {
+  const int o = AWAVE + 12 * d;
+  for (int i = 0; i < n; ++i) {
+    // Step 1. Both sides: the traced states, linearized about their cells (eq. 139).
+    Real l[kNumPrim], r[kNumPrim];
+    for (int c = 0; c < kNumPrim; ++c) {
+      l[c] = qL[c][i];
+      r[c] = qR[c][i];
+    }
+    auto sideOf = [&](const Real* s, const hydro::RowsIn<kNumAux>& a) {
+      AcousticSide sd;
+      sd.rho = s[QRHO];
+      sd.v = loadVec3(s + QU);
+      sd.t = loadVec3(s + QSIG);
+      for (int k = 0; k < 3; ++k) sd.lam(k) = a[o + k][i];
+      for (int c = 0; c < 9; ++c) sd.X.data()[c] = a[o + 3 + c][i];
+      return sd;
+    };
+    const AcousticSide L = sideOf(l, aL), R = sideOf(r, aR);
+    // Step 2. The stick solution (eq. 132) and its wave amplitudes (eq. 140).
+    const StickStar st = stickStar(L, R);
+    // Step 3. The state at the face: the side the contact leaves behind (v*_d ≥ 0: the
+    // left), plus those of its acoustic waves that have crossed to the face's other side
+    // (left "−" waves of speed v_d − λ_k < 0, right "+" waves of speed v_d + λ_k > 0).
+    const bool fromLeft = st.v(d) >= 0;
+    const Real* base = fromLeft ? l : r;
+    SolidWaves w;
+    w.d = d;
+    w.rho = base[QRHO];
+    w.invRho = 1 / w.rho;
+    w.vn = base[QU + d];
+    w.sn = loadVec3(base + QSIG);
+    w.g = loadMat3(base + QG);
+    const AcousticSide& S = fromLeft ? L : R;
+    w.lam = S.lam;
+    w.invLam = S.lam.cwiseInverse();
+    w.X = S.X;
+    Real alpha[kNumWaves] = {};
+    for (int k = 0; k < 3; ++k) {
+      if (fromLeft && w.vn - S.lam(k) < 0) alpha[kWaveMinus + k] = st.cL(k);
+      if (!fromLeft && w.vn + S.lam(k) > 0) alpha[kWavePlus + k] = st.cR(k);
+    }
+    Real dq[kNumPrim], f[kNumPrim];
+    synthesize(w, alpha, dq);
+    for (int c = 0; c < kNumPrim; ++c) f[c] = base[c] + dq[c];
+    // Step 4. The flux of eq. (93) in direction d at the face state.
+    const Real rho = f[QRHO];
+    const Vec3 v = loadVec3(f + QU), t = loadVec3(f + QSIG);
+    const Real vn = v(d);
+    const Real m = rho * vn;
+    const Real E = f[QE] + 0.5 * v.squaredNorm();  // eq. (99)
+    F[URHO][i] = m;
+    for (int c = 0; c < 3; ++c) F[UMX + c][i] = m * v(c) - t(c);
+    F[UENER][i] = m * E - v.dot(t);
+    const Mat3 g = loadMat3(f + QG);
+    const Vec3 gv = g * v;
+    for (int beta = 0; beta < 3; ++beta)
+      for (int mu = 0; mu < 3; ++mu) F[UG + tensorEntry(mu, beta)][i] = beta == d ? gv(mu) : 0;
+    for (int c = 0; c < 9; ++c) F[UFP + c][i] = m * f[QFP + c];
+    F[URHOK][i] = m * f[QK];
+  }
+}
+
+}  // namespace cesf::solid

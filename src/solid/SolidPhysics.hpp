@@ -1,0 +1,137 @@
+#pragma once
+/// \file SolidPhysics.hpp
+/// \brief The elastic-plastic solid as a Physics of the hydro driver (paper §4.2 with the
+/// solid's equations, §5.1–5.3.3, §6.2.3–6.2.4; Miller & Colella 2001): conserved
+/// variables of eq. (93), primitives of eq. (133), characteristic PLM tracing with the
+/// eigenvectors of eq. (138), the linearized stick Riemann solver inside the solid, and
+/// the plastic return and constraint corrections as sources.
+///
+/// Aux per cell (computed with q at tⁿ): the stress σ (by columns, σ e_d contiguous), the
+/// pressure −tr σ/3, and for each direction d of the grid the acoustic speeds and
+/// polarizations of 𝒜_dd (eq. 139) and the longitudinal modulus ρλ₀² (the flattening's
+/// K_S). Carried from step to step: the last plastic rates h (9, by columns) and K of
+/// eq. (93), the tracing's half-step source (eq. 136).
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "core/Real.hpp"
+#include "fluid/Reconstruction.hpp"
+#include "grid/FArray.hpp"
+#include "grid/Box.hpp"
+#include "grid/PhysBC.hpp"
+#include "hydro/Physics.hpp"
+#include "materials/ElasticSolid.hpp"
+#include "solid/SolidVars.hpp"
+
+namespace cesf::solid {
+
+/// The solid's reconstructions: piecewise constant (first order) or PLM with van Leer
+/// limiting in the characteristic variables of eq. (138) (eq. 86).
+enum class SolidReconstruction { Godunov, PLM };
+
+/// "godunov", "plm".
+const char* solidReconstructionName(SolidReconstruction r);
+/// The reconstruction of a deck name; InputError listing the allowed names otherwise.
+SolidReconstruction parseSolidReconstruction(const std::string& name);
+
+/// Options of the solid scheme.
+struct SolidOptions {
+  SolidReconstruction reconstruction = SolidReconstruction::PLM;
+  fluid::FlatteningParams flattening{};  ///< eqs. (74)–(78) on −tr σ/3, v_d and ρλ₀²
+  /// ω of the relaxation of det g toward ρ/ρ₀ after each step (§6.2.3):
+  /// g ← g·(1 + ω((ρ/(ρ₀ det g))^{1/3} − 1)); 1 rescales fully, 0 leaves g alone.
+  Real detgRelaxation = 1.0;
+  bool traceSource = true;  ///< the half-step plastic source +Δt/2·s in the tracing (eq. 136)
+};
+
+/// Aux layout (see the file comment).
+inline constexpr int ASIG = 0;                 ///< σ by columns: ASIG + 3β + μ = σ_μβ
+inline constexpr int APRES = 9;                ///< P = −tr σ / 3
+inline constexpr int AKS = 10;                 ///< ρλ₀² of direction d at AKS + d
+inline constexpr int AWAVE = 13;               ///< direction d: λ_ac (3) at AWAVE + 12d, X_ac (9, by columns) after
+inline constexpr int kNumSolidAux = AWAVE + 36;
+/// Carried layout: h by columns (9), then K.
+inline constexpr int CH = 0;
+inline constexpr int CK = 9;
+inline constexpr int kNumSolidCarried = 10;
+
+/// The solid phase for the hydro driver (satisfies hydro::GodunovPhysics for D = 1, 2, 3).
+class SolidPhysics {
+ public:
+  static constexpr int kNumCons = solid::kNumCons;
+  static constexpr int kNumPrim = solid::kNumPrim;
+  static constexpr int kNumAux = kNumSolidAux;
+  static constexpr int kNumCarried = kNumSolidCarried;
+  /// PLM reads q at ±1 and the flattening P at ±2 of the cells it traces, which are
+  /// the valid cells grown by 1 (the transverse corrections): 1 + 3 = 4, as the fluid.
+  static constexpr int kGhost = 4;
+
+  SolidPhysics(std::shared_ptr<const materials::ElasticPlasticSolid> model, SolidOptions opt);
+
+  const materials::ElasticPlasticSolid& model() const { return *model_; }
+  const SolidOptions& options() const { return opt_; }
+
+  /// q (eq. 133, QSIG = σ e_0) and the aux of every cell; RunError naming the cell and
+  /// the state where it is not admissible (ρ ≤ 0, det g ≤ 0, a non-hyperbolic 𝒜_dd).
+  template <int D>
+  void primitives(const Box<D>& cells, ConstView U, View q, View a) const;
+  /// χ of eqs. (74)–(78) on −tr σ/3, v_d and ρλ₀² (1 when flattening is off).
+  template <int D>
+  void flattening(const Box<D>& cells, ConstView q, ConstView a, View chi) const;
+  /// The traced states of direction d (eq. 86, characteristic PLM with the eigenvectors
+  /// of eq. 138, limited by χ), with the half-step source of eq. (136) from the carried
+  /// plastic rates. A traced state that is not admissible (ρ ≤ 0, det g ≤ 0, not finite)
+  /// falls back to the cell value.
+  template <int D>
+  void trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi,
+             ConstView carried, View qm, View qp) const;
+  /// After the conservative update (§6.2.3): the plastic return of the updated state
+  /// (eqs. 118–120; ρ, v, 𝓔, g kept, so ρE is conserved), the rescaling of Fᵖ to det 1,
+  /// the relaxation of det g toward ρ/ρ₀, and the carried rates h, K of the return.
+  template <int D>
+  void sources(const Box<D>& cells, ConstView U0, View U1, Real dt, View carried) const;
+  /// max_d (|v_d| + λ_ac,max(d))/Δx_d over the cells of U.
+  template <int D>
+  Real maxRate(const Box<D>& cells, ConstView U, const std::array<Real, D>& dx) const;
+
+  /// The transverse correction of n traced states (eqs. 56, 58): q → U, U + dU → q with
+  /// the stress recomputed from the model; an inadmissible corrected state keeps the
+  /// traced one.
+  void correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& a,
+                  const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const;
+  /// The fluxes of eq. (93) through n faces normal to d: the stick solution of the two
+  /// traced states (LinearStick.hpp), each side linearized about its cell (aux), the
+  /// state at the face sampled from the waves, and its flux.
+  void fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
+               const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
+               const hydro::RowsOut<kNumCons>& F) const;
+
+  /// U of a primitive vector (eq. 93; QSIG is not used).
+  void primToCons(const Real* q, Real* U) const;
+  /// The reference state at rest (ρ₀, g = Fᵖ = I, 𝓔 of zero stress), its aux.
+  void placeholder(Real* q, Real* a) const;
+  /// Mirror parities: v_a odd across a wall normal to a; g_μβ and ρFᵖ_μβ odd when
+  /// exactly one of μ, β is the normal.
+  static std::vector<Parity> parities();
+  /// The carried rates' parities: h_μβ as a tensor, K a scalar.
+  static std::vector<Parity> carriedParities();
+
+ private:
+  std::shared_ptr<const materials::ElasticPlasticSolid> model_;
+  SolidOptions opt_;
+  Real placeholderQ_[kNumPrim];
+  Real placeholderA_[kNumAux];
+};
+
+static_assert(hydro::GodunovPhysics<SolidPhysics, 1>);
+static_assert(hydro::GodunovPhysics<SolidPhysics, 2>);
+static_assert(hydro::GodunovPhysics<SolidPhysics, 3>);
+
+/// The aux of one cell: σ, P, and for each of the first `dims` directions the acoustic
+/// decomposition and ρλ₀². RunError naming the state when 𝒜_dd is not positive definite.
+void solidAux(const materials::ElasticPlasticSolid& m, const materials::SolidState& s, int dims, Real* a,
+              std::ptrdiff_t stride = 1);
+
+}  // namespace cesf::solid

@@ -1,0 +1,238 @@
+#pragma once
+/// \file SolidPhysicsImpl.hpp
+/// \brief The box-level operations of SolidPhysics: primitives and aux (eqs. 93, 101,
+/// 139), flattening (eqs. 74–78), characteristic PLM tracing (eqs. 86, 136–138), the
+/// plastic return and constraint corrections (§6.2.3), the CFL rate.
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/Error.hpp"
+#include "fluid/ReconstructionKernels.hpp"
+#include "materials/AcousticTensor.hpp"
+#include "materials/Plasticity.hpp"
+#include "solid/SolidEigen.hpp"
+#include "solid/SolidPhysics.hpp"
+
+namespace cesf::solid {
+
+namespace detail {
+
+/// The material state of the conserved vector of cell (i, j, k); `ok` false (state
+/// untouched) when ρ ≤ 0 or an entry is not finite.
+inline materials::SolidState stateOf(ConstView U, int i, int j, int k, bool& ok) {
+  materials::SolidState s;
+  const Real rho = U(i, j, k, URHO);
+  ok = rho > 0 && std::isfinite(rho);
+  if (!ok) return s;
+  const Real inv = 1 / rho;
+  s.rho = rho;
+  for (int c = 0; c < 3; ++c) s.v(c) = U(i, j, k, UMX + c) * inv;
+  s.e = U(i, j, k, UENER) * inv - 0.5 * s.v.squaredNorm();  // eq. (99)
+  for (int c = 0; c < 9; ++c) {
+    s.g.data()[c] = U(i, j, k, UG + c);
+    s.Fp.data()[c] = U(i, j, k, UFP + c) * inv;
+  }
+  s.kappa = U(i, j, k, URHOK) * inv;
+  return s;
+}
+
+/// The SolidWaves of direction d of a cell from its q (density, velocity, g) and aux
+/// (σ e_d, acoustic decomposition).
+inline SolidWaves wavesOf(int d, const Real* q, std::ptrdiff_t sq, const Real* a, std::ptrdiff_t sa) {
+  SolidWaves w;
+  w.d = d;
+  w.rho = q[QRHO * sq];
+  w.invRho = 1 / w.rho;
+  w.vn = q[(QU + d) * sq];
+  w.sn = loadVec3(a + (ASIG + 3 * d) * sa, sa);
+  w.g = loadMat3(q + QG * sq, sq);
+  const int o = AWAVE + 12 * d;
+  for (int k = 0; k < 3; ++k) {
+    w.lam(k) = a[(o + k) * sa];
+    w.invLam(k) = 1 / w.lam(k);
+  }
+  w.X = loadMat3(a + (o + 3) * sa, sa);
+  return w;
+}
+
+/// Admissible traced state: finite, ρ > 0, det g > 0, det Fᵖ > 0.
+inline bool admissiblePrimitive(const Real* q) {
+  Real sum = 0;
+  for (int c = 0; c < kNumPrim; ++c) sum += q[c];
+  if (!std::isfinite(sum) || !(q[QRHO] > 0)) return false;
+  return loadMat3(q + QG).determinant() > 0 && loadMat3(q + QFP).determinant() > 0;
+}
+
+}  // namespace detail
+
+template <int D>
+void SolidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a) const {
+  const materials::ElasticPlasticSolid& m = *model_;
+  forEachCell(cells, [&](int i, int j, int k) {
+    bool ok;
+    const materials::SolidState s = detail::stateOf(U, i, j, k, ok);
+    if (!ok || !(s.g.determinant() > 0) || !std::isfinite(s.e))
+      throw RunError(fmt::format("solid: invalid state in cell ({}, {}, {}): rho = {:.6g}, det g = {:.6g}, "
+                                 "internal energy {:.6g}",
+                                 i, j, k, U(i, j, k, URHO), s.g.determinant(), s.e));
+    Real* ac = &a(i, j, k, 0);
+    try {
+      solidAux(m, s, D, ac, a.sn);
+    } catch (const RunError& e) {
+      throw RunError(fmt::format("solid: cell ({}, {}, {}): {}", i, j, k, e.what()));
+    }
+    Real* qc = &q(i, j, k, 0);
+    storePrimitive(s, loadVec3(ac + ASIG * a.sn, a.sn), qc, q.sn);
+  });
+}
+
+template <int D>
+void SolidPhysics::flattening(const Box<D>& cells, ConstView q, ConstView a, View chi) const {
+  // Eqs. (74)–(78) with the solid's pressure −tr σ/3, the normal velocity and the
+  // longitudinal modulus ρλ₀² of each direction in place of the fluid's K_S.
+  fluid::flatteningFrom<D>(cells, a, APRES, q, QU, a, AKS, 1, chi, opt_.flattening);
+}
+
+template <int D>
+void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi,
+                         ConstView carried, View qm, View qp) const {
+  const int s[3] = {d == 0, d == 1, d == 2};
+  const Real dtdx = dt / dx;
+  const bool plm = opt_.reconstruction == SolidReconstruction::PLM;
+  const bool source = opt_.traceSource && carried.p != nullptr;
+  forEachCell(cells, [&](int i, int j, int k) {
+    // Step 1. The cell's primitive vector with σ e_d (eq. 133 for n = e_d), and its
+    // neighbours' along d.
+    Real q0[kNumPrim], ql[kNumPrim], qh[kNumPrim];
+    auto gather = [&](int ii, int jj, int kk, Real* out) {
+      for (int c = 0; c < QSIG; ++c) out[c] = q(ii, jj, kk, c);
+      for (int c = 0; c < 3; ++c) out[QSIG + c] = a(ii, jj, kk, ASIG + 3 * d + c);
+    };
+    gather(i, j, k, q0);
+    Real lo[kNumPrim], hi[kNumPrim];
+    for (int c = 0; c < kNumPrim; ++c) lo[c] = hi[c] = q0[c];
+    if (plm) {
+      gather(i - s[0], j - s[1], k - s[2], ql);
+      gather(i + s[0], j + s[1], k + s[2], qh);
+      // Step 2. Characteristic slopes (eq. 138): α of the one-sided differences, limited
+      // wave by wave (the MC limiter of the fluid's PLM) and by χ.
+      const SolidWaves w = detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn);
+      Real dl[kNumPrim], dr[kNumPrim], al[kNumWaves], ar[kNumWaves], lam[kNumWaves];
+      for (int c = 0; c < kNumPrim; ++c) {
+        dl[c] = q0[c] - ql[c];
+        dr[c] = qh[c] - q0[c];
+      }
+      amplitudes(w, dl, al);
+      amplitudes(w, dr, ar);
+      eigenvalues(w, lam);
+      const Real x = chi(i, j, k);
+      // Step 3. Eq. (86): the waves that reach each face from the cell centre within
+      // the half step, α_ν(½ − λ_ν Δt/2Δx) at the high face for λ_ν ≥ 0, and
+      // −α_ν(½ + λ_ν Δt/2Δx) at the low face for λ_ν ≤ 0.
+      Real am[kNumWaves], ap[kNumWaves];
+      for (int v = 0; v < kNumWaves; ++v) {
+        const Real sl = x * fluid::recon::vanLeer(al[v], ar[v]);
+        const Real nu = lam[v] * dtdx;
+        ap[v] = lam[v] >= 0 ? sl * (0.5 - 0.5 * nu) : 0;
+        am[v] = lam[v] <= 0 ? -sl * (0.5 + 0.5 * nu) : 0;
+      }
+      Real dm[kNumPrim], dp[kNumPrim];
+      synthesize(w, am, dm);
+      synthesize(w, ap, dp);
+      for (int c = 0; c < kNumPrim; ++c) {
+        lo[c] += dm[c];
+        hi[c] += dp[c];
+      }
+    }
+    // Step 4. The half-step source of eq. (136): Fᵖ += Δt/2 h, κ += Δt/2 K from the
+    // last step's plastic rates. (b_n of eq. 137, the stress change they imply, is left
+    // to the next step's stress: the plastic return itself is not rate-based.)
+    if (source)
+      for (int c = 0; c < 9; ++c) {
+        const Real h = 0.5 * dt * carried(i, j, k, CH + c);
+        lo[QFP + c] += h;
+        hi[QFP + c] += h;
+      }
+    if (source) {
+      const Real K = 0.5 * dt * carried(i, j, k, CK);
+      lo[QK] += K;
+      hi[QK] += K;
+    }
+    // Step 5. The safeguard: an inadmissible traced state is the cell value.
+    if (!detail::admissiblePrimitive(lo))
+      for (int c = 0; c < kNumPrim; ++c) lo[c] = q0[c];
+    if (!detail::admissiblePrimitive(hi))
+      for (int c = 0; c < kNumPrim; ++c) hi[c] = q0[c];
+    for (int c = 0; c < kNumPrim; ++c) {
+      qm(i, j, k, c) = lo[c];
+      qp(i, j, k, c) = hi[c];
+    }
+  });
+}
+
+template <int D>
+void SolidPhysics::sources(const Box<D>& cells, ConstView /*U0*/, View U1, Real dt, View carried) const {
+  const materials::ElasticPlasticSolid& m = *model_;
+  const Real rho0 = m.referenceDensity();
+  forEachCell(cells, [&](int i, int j, int k) {
+    bool ok;
+    materials::SolidState s = detail::stateOf(U1, i, j, k, ok);
+    if (!ok) return;  // the next primitives() reports the cell
+    // Step 1. det g relaxed toward ρ/ρ₀ (eq. 96): g ← g·(1 + ω(r − 1)), r = (ρ/(ρ₀ det g))^{1/3}.
+    const Real dg = s.g.determinant();
+    if (dg > 0 && opt_.detgRelaxation > 0) {
+      const Real r = std::cbrt(s.rho / (rho0 * dg));
+      s.g *= 1 + opt_.detgRelaxation * (r - 1);
+    }
+    // Step 2. Fᵖ rescaled to det Fᵖ = 1 (§6.2.3), then the plastic return (eqs. 118–120)
+    // of this trial state: the reading of eq. (158) for a rate-independent model is the
+    // closest-point return of the state after the homogeneous update (the return is
+    // implicit, so no time-centred rate is needed); ρ, v, 𝓔 and g are kept, so ρE is.
+    const Real dF = s.Fp.determinant();
+    if (dF > 0) s.Fp /= std::cbrt(dF);
+    const Mat3 FpTrial = s.Fp;
+    const Real kTrial = s.kappa;
+    materials::PlasticReturn r;
+    try {
+      r = m.plasticReturn(s);
+    } catch (const RunError& e) {
+      throw RunError(fmt::format("solid: plastic return failed in cell ({}, {}, {}): {}", i, j, k, e.what()));
+    }
+    // Step 3. Store g, ρFᵖ, ρκ, and the rates h = ΔFᵖ/Δt, K = Δκ/Δt for the next tracing.
+    for (int c = 0; c < 9; ++c) {
+      U1(i, j, k, UG + c) = s.g.data()[c];
+      U1(i, j, k, UFP + c) = s.rho * r.state.Fp.data()[c];
+    }
+    U1(i, j, k, URHOK) = s.rho * r.state.kappa;
+    if (carried.p) {
+      for (int c = 0; c < 9; ++c) carried(i, j, k, CH + c) = (r.state.Fp.data()[c] - FpTrial.data()[c]) / dt;
+      carried(i, j, k, CK) = (r.state.kappa - kTrial) / dt;
+    }
+  });
+}
+
+template <int D>
+Real SolidPhysics::maxRate(const Box<D>& cells, ConstView U, const std::array<Real, D>& dx) const {
+  const materials::ElasticPlasticSolid& m = *model_;
+  Real rate = 0;
+  forEachCell(cells, [&](int i, int j, int k) {
+    bool ok;
+    const materials::SolidState s = detail::stateOf(U, i, j, k, ok);
+    if (!ok || !(s.g.determinant() > 0))
+      throw RunError(fmt::format("solid: invalid state in cell ({}, {}, {}) while computing the time step: "
+                                 "rho = {:.6g}",
+                                 i, j, k, U(i, j, k, URHO)));
+    for (int d = 0; d < D; ++d) {
+      Vec3 n = Vec3::Zero();
+      n(d) = 1;
+      const materials::AcousticModes md = m.acousticModes(s, n);
+      rate = std::max(rate, (std::fabs(s.v(d)) + md.speeds(0)) / dx[d]);
+    }
+  });
+  return rate;
+}
+
+}  // namespace cesf::solid

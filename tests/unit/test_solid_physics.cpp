@@ -1,0 +1,158 @@
+// The solid phase through the hydro driver (src/solid/SolidPhysics): a periodic 1D
+// copper bar whose halves move toward each other (an impact at x = 1/2) and apart (a
+// release into tension at x = 0 ≡ 1), against the exact uniaxial-strain oracle; the
+// conservation of every conserved total; the traced and corrected states.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "PointState.hpp"
+#include "Riemann.hpp"
+#include "SolidCurve.hpp"
+#include "grid/BoxLayout.hpp"
+#include "grid/LevelData.hpp"
+#include "grid/PhysBC.hpp"
+#include "hydro/LevelIntegrator.hpp"
+#include "materials/Presets.hpp"
+#include "solid/SolidPhysics.hpp"
+#include "solid_test_helpers.hpp"
+
+using namespace cesf;
+using namespace cesf::solid;
+namespace ref = cesf::reference;
+
+namespace {
+
+using testing::copperSpec;
+
+ref::PointState copperMoving(Real u) { return testing::copperAt(1.0, Vec3(u, 0, 0)); }
+
+/// U of a point state (eq. 93).
+void conserved(const ref::PointState& s, Real* U) {
+  Real q[kNumPrim];
+  materials::SolidState m = ref::toSolidState(s);
+  storePrimitive(m, s.sigma.col(0), q);
+  U[URHO] = q[QRHO];
+  for (int c = 0; c < 3; ++c) U[UMX + c] = q[QRHO] * q[QU + c];
+  U[UENER] = q[QRHO] * (q[QE] + 0.5 * m.v.squaredNorm());
+  for (int c = 0; c < 9; ++c) {
+    U[UG + c] = q[QG + c];
+    U[UFP + c] = q[QRHO] * q[QFP + c];
+  }
+  U[URHOK] = q[QRHO] * q[QK];
+}
+
+struct BarRun {
+  std::vector<Real> v;  ///< cell velocities at the end
+  Real l1 = 0;          ///< Σ|v − v_exact| Δx against the oracle's point values at cell centres
+  std::vector<Real> before, after;  ///< conserved totals
+};
+
+/// Copper on [0, 1] mm, periodic, v = +u on the left half, −u on the right, to time t.
+BarRun runBar(int n, Real u, Real t, SolidReconstruction rec) {
+  const ProblemDomain<1> dom(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {true}, {0.0}, {1.0 / n});
+  const BoxLayout<1> layout(dom, 64, 1);
+  std::array<std::array<BCKind, 2>, 1> k{{{BCKind::Periodic, BCKind::Periodic}}};
+  const PhysBC<1> bc(k, SolidPhysics::parities());
+  SolidOptions o;
+  o.reconstruction = rec;
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, o);
+  hydro::LevelIntegrator<1, SolidPhysics> integ(phys, bc);
+  LevelData<1> U(layout, kNumCons, SolidPhysics::kGhost);
+  Real uL[kNumCons], uR[kNumCons];
+  conserved(copperMoving(u), uL);
+  conserved(copperMoving(-u), uR);
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const View w = U[l].view();
+    forEachCell(U.validBox(l), [&](int i, int, int) {
+      const Real x = (i + 0.5) / n;
+      for (int c = 0; c < kNumCons; ++c) w(i, 0, 0, c) = x < 0.5 ? uL[c] : uR[c];
+    });
+  }
+  BarRun r;
+  r.before = integ.totals(U);
+  Real time = 0;
+  while (time < t - 1e-14 * t) {
+    const Real dt = std::min(integ.stableDt(U, 0.5), t - time);
+    integ.advance(U, dt);
+    time += dt;
+  }
+  r.after = integ.totals(U);
+  const ref::MaterialSpec cu = copperSpec();
+  const ref::RiemannSolution impact = ref::solveRiemann(cu, copperMoving(u), cu, copperMoving(-u), 0.5);
+  const ref::RiemannSolution release0 = ref::solveRiemann(cu, copperMoving(-u), cu, copperMoving(u), 0.0);
+  const ref::RiemannSolution release1 = ref::solveRiemann(cu, copperMoving(-u), cu, copperMoving(u), 1.0);
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const ConstView w = U[l].constView();
+    forEachCell(U.validBox(l), [&](int i, int, int) {
+      const Real x = (i + 0.5) / n;
+      const Real v = w(i, 0, 0, UMX) / w(i, 0, 0, URHO);
+      const ref::RiemannSolution& s = x < 0.25 ? release0 : (x < 0.75 ? impact : release1);
+      r.l1 += std::fabs(v - s.at(x, t).u()) / n;
+      r.v.push_back(v);
+    });
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("solid 1D: an impact and a release in copper converge to the exact solution, conservatively",
+          "[solid]") {
+  // 0.05 km/s: elastic precursors ahead of plastic waves on both sides of each problem.
+  // t = 0.05 µs: the fastest wave (≈ 4.8 mm/µs) travels 0.24 mm, less than the 0.25 mm
+  // from each problem's centre to the edge of its region.
+  const Real u = 0.05, t = 0.05;
+  const BarRun b = runBar(200, u, t, SolidReconstruction::PLM), c = runBar(400, u, t, SolidReconstruction::PLM);
+  INFO("L1(v) " << b.l1 << " " << c.l1);
+  // Discontinuous solutions: first order at best in L1 (2/3 on a rarefaction's kinks),
+  // once the elastic precursor's plateau (about 2 % of the bar) spans several cells: at
+  // 200 and 400 cells it spans 4 and 8.
+  CHECK(std::log2(b.l1 / c.l1) >= 0.6);
+  // The L1 error of v at 400 cells: a few per cent of u over the 0.8 mm the four wave
+  // systems have crossed (2.5 % measured; a wrong wave speed would give tens of per cent).
+  CHECK(c.l1 <= 0.05 * u * 0.8);
+  // Mass, momentum and energy change by round-off only (periodic, flux form; the sources
+  // change Fᵖ, κ and g, not ρ, ρv, ρE): sums of n terms, so a few n·1e-16 relative to
+  // the total (ρ, ρE) or to the momentum of one half (ρu/2, the total being 0).
+  for (int m : {URHO, UMX, UMY, UMZ, UENER}) {
+    const Real s = std::max(std::fabs(c.before[m]), 0.5 * c.before[URHO] * u);
+    INFO("component " << m << ": " << c.before[m] << " -> " << c.after[m]);
+    CHECK(std::fabs(c.after[m] - c.before[m]) <= 1e-13 * s);
+  }
+  // First order (Godunov) errs more than PLM at the same resolution.
+  const BarRun g = runBar(200, u, t, SolidReconstruction::Godunov);
+  CHECK(g.l1 > b.l1);
+}
+
+TEST_CASE("solid: the carried plastic rates get physical-boundary ghosts with tensor parities", "[solid]") {
+  // A reflecting wall at x = 0 mirrors h_μβ with the sign (−1)^([μ=0] + [β=0]) and K
+  // evenly; an outflow face at x = 1 copies the last cell.
+  const int n = 8;
+  const ProblemDomain<1> dom(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {1.0 / n});
+  const BoxLayout<1> layout(dom, 8, 1);
+  std::array<std::array<BCKind, 2>, 1> k{{{BCKind::Reflecting, BCKind::Outflow}}};
+  const PhysBC<1> bc(k, SolidPhysics::parities());
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, SolidOptions{});
+  hydro::LevelIntegrator<1, SolidPhysics> integ(phys, bc);
+  LevelData<1> U(layout, kNumCons, SolidPhysics::kGhost);
+  LevelData<1>& C = *integ.carried(U);
+  const View c = C[0].view();
+  forEachCell(C.validBox(0), [&](int i, int, int) {
+    for (int m = 0; m < kNumSolidCarried; ++m) c(i, 0, 0, m) = 1 + i + 10 * m;
+  });
+  integ.fillGhosts(U);
+  for (int beta = 0; beta < 3; ++beta)
+    for (int mu = 0; mu < 3; ++mu) {
+      const int m = CH + tensorEntry(mu, beta);
+      const int sign = ((mu == 0) != (beta == 0)) ? -1 : 1;
+      CHECK(c(-1, 0, 0, m) == sign * c(0, 0, 0, m));
+      CHECK(c(-2, 0, 0, m) == sign * c(1, 0, 0, m));
+      CHECK(c(n, 0, 0, m) == c(n - 1, 0, 0, m));
+    }
+  CHECK(c(-1, 0, 0, CK) == c(0, 0, 0, CK));
+}
