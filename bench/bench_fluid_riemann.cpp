@@ -92,7 +92,44 @@ void BM_RiemannHLLC(benchmark::State& state) { runRiemann(state, RiemannSolver::
 /// Exact polytropic solver (Newton to round-off, sampling at ξ = 0).
 void BM_RiemannExact(benchmark::State& state) { runRiemann(state, RiemannSolver::Exact); }
 
+/// Faces per second of the row solvers (colellaGlazRow, hllcRow: SIMD lanes, the same
+/// bits as the face solvers) over the 256 problems of a set laid out as one row.
+void runRow(benchmark::State& state, bool hllc) {
+  const Problems v = problems(static_cast<int>(state.range(0)));
+  const int n = static_cast<int>(v.size());
+  std::vector<Real> l(8 * n), r(8 * n), f(6 * n), scratch(9 * n);
+  for (int i = 0; i < n; ++i) {
+    const FaceState& a = v[i].first;
+    const FaceState& b = v[i].second;
+    const Real lv[8] = {a.rho, a.un, a.ut1, a.ut2, a.rhoe, a.p, a.Q, a.ks};
+    const Real rv[8] = {b.rho, b.un, b.ut1, b.ut2, b.rhoe, b.p, b.Q, b.ks};
+    for (int m = 0; m < 8; ++m) {
+      l[m * n + i] = lv[m];
+      r[m * n + i] = rv[m];
+    }
+  }
+  auto rows = [n](const std::vector<Real>& c) {
+    const Real* b = c.data();
+    return FaceStateRows{b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n, b + 6 * n, b + 7 * n};
+  };
+  FaceFluxRows F;
+  for (int m = 0; m < 6; ++m) F.f[m] = f.data() + m * n;
+  for (auto _ : state) {
+    if (hllc)
+      hllcRow(n, rows(l), rows(r), F);
+    else
+      colellaGlazRow(n, rows(l), rows(r), F, scratch.data());
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.SetItemsProcessed(static_cast<long>(state.iterations()) * n);
+}
+
+void BM_RiemannColellaGlazRow(benchmark::State& state) { runRow(state, false); }
+void BM_RiemannHLLCRow(benchmark::State& state) { runRow(state, true); }
+
 // mix: 0 smooth, 1 shocks, 2 rarefactions, 3 mixed.
+BENCHMARK(BM_RiemannColellaGlazRow)->ArgName("mix")->DenseRange(0, 3);
+BENCHMARK(BM_RiemannHLLCRow)->ArgName("mix")->DenseRange(0, 3);
 BENCHMARK(BM_RiemannColellaGlaz)->ArgName("mix")->DenseRange(0, 3);
 BENCHMARK(BM_RiemannHLLC)->ArgName("mix")->DenseRange(0, 3);
 BENCHMARK(BM_RiemannExact)->ArgName("mix")->DenseRange(0, 3);
