@@ -148,18 +148,31 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       }
     }
     // Step 4. The half-step source of eq. (136): Fᵖ += Δt/2 h, κ += Δt/2 K from the
-    // last step's plastic rates. (b_n of eq. 137, the stress change they imply, is left
-    // to the next step's stress: the plastic return itself is not rate-based.)
-    if (source)
-      for (int c = 0; c < 9; ++c) {
-        const Real h = 0.5 * dt * carried(i, j, k, CH + c);
-        lo[QFP + c] += h;
-        hi[QFP + c] += h;
-      }
+    // last step's plastic rates, and the traction by b_n Δt/2 (eq. 137, with Φ = 0),
+    // evaluated as the stress change σ(Fᵖ + Δt/2 h, κ + Δt/2 K) e_d − σ e_d at the
+    // cell's g and 𝓔: one stress evaluation, only in cells that flowed plastically.
     if (source) {
-      const Real K = 0.5 * dt * carried(i, j, k, CK);
-      lo[QK] += K;
-      hi[QK] += K;
+      Real h[9], K = 0.5 * dt * carried(i, j, k, CK), any = K != 0 ? 1 : 0;
+      for (int c = 0; c < 9; ++c) {
+        h[c] = 0.5 * dt * carried(i, j, k, CH + c);
+        any += h[c] != 0;
+      }
+      if (any > 0) {
+        materials::SolidState sh = stateFromPrimitive(q0);
+        for (int c = 0; c < 9; ++c) sh.Fp.data()[c] += h[c];
+        sh.kappa += K;
+        Vec3 db = Vec3::Zero();
+        try {
+          db = model_->stress(sh).col(d) - loadVec3(q0 + QSIG);
+        } catch (const RunError&) {
+          db.setZero();  // a state the model refuses: the source's stress term is dropped
+        }
+        for (Real* t : {lo, hi}) {
+          for (int c = 0; c < 9; ++c) t[QFP + c] += h[c];
+          t[QK] += K;
+          for (int c = 0; c < 3; ++c) t[QSIG + c] += db(c);
+        }
+      }
     }
     // Step 5. The safeguard: an inadmissible traced state is the cell value.
     if (!detail::admissiblePrimitive(lo))

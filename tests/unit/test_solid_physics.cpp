@@ -113,7 +113,7 @@ TEST_CASE("solid 1D: an impact and a release in copper converge to the exact sol
   // 200 and 400 cells it spans 4 and 8.
   CHECK(std::log2(b.l1 / c.l1) >= 0.6);
   // The L1 error of v at 400 cells: a few per cent of u over the 0.8 mm the four wave
-  // systems have crossed (2.5 % measured; a wrong wave speed would give tens of per cent).
+  // systems have crossed (1.6 % measured; a wrong wave speed would give tens of per cent).
   CHECK(c.l1 <= 0.05 * u * 0.8);
   // Mass, momentum and energy change by round-off only (periodic, flux form; the sources
   // change Fᵖ, κ and g, not ρ, ρv, ρE): sums of n terms, so a few n·1e-16 relative to
@@ -155,4 +155,79 @@ TEST_CASE("solid: the carried plastic rates get physical-boundary ghosts with te
       CHECK(c(n, 0, 0, m) == c(n - 1, 0, 0, m));
     }
   CHECK(c(-1, 0, 0, CK) == c(0, 0, 0, CK));
+}
+
+namespace {
+
+/// L1 error of v_x after one period of a small longitudinal wave along the diagonal of the
+/// periodic unit square, n × n cells (the exact linear solution is the initial state).
+Real obliqueWaveError(int n, Real eps) {
+  const ProblemDomain<2> dom(Box<2>(IntVect<2>::zero(), IntVect<2>::uniform(n - 1)), {true, true}, {0.0, 0.0},
+                             {1.0 / n, 1.0 / n});
+  const BoxLayout<2> layout(dom, 32, 1);
+  std::array<std::array<BCKind, 2>, 2> k{{{BCKind::Periodic, BCKind::Periodic}, {BCKind::Periodic, BCKind::Periodic}}};
+  const PhysBC<2> bc(k, SolidPhysics::parities());
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, SolidOptions{});
+  hydro::LevelIntegrator<2, SolidPhysics> integ(phys, bc);
+  // The wave u = ε n f(n·x − c t), f' = sin(θ), θ = 2π(x + y): g = I − ε n nᵀ sin θ,
+  // v = −ε c n sin θ, ρ = ρ₀ det g, 𝓔 on the reference isentrope (zero thermal energy).
+  const Vec3 nrm = Vec3(1, 1, 0).normalized();
+  materials::SolidState s0;
+  s0.rho = model->referenceDensity();
+  const Real c = model->acousticModes(s0, nrm).speeds(0);
+  auto state = [&](Real x, Real y) {
+    const Real sn = std::sin(2 * M_PI * (x + y));
+    materials::SolidState s;
+    s.g = Mat3::Identity() - eps * sn * nrm * nrm.transpose();
+    s.rho = s0.rho * s.g.determinant();
+    s.v = -eps * c * sn * nrm;
+    s.e = model->energyWithZeroThermal(s.g, s.Fp, 0.0);
+    return s;
+  };
+  LevelData<2> U(layout, kNumCons, SolidPhysics::kGhost), U0(layout, kNumCons, 0);
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const View w = U[l].view(), w0 = U0[l].view();
+    forEachCell(U.validBox(l), [&](int i, int j, int) {
+      // Cell averages to O(h²) by the midpoint rule would cost the order its constant
+      // only; Gauss 2×2 makes the initial data fourth-order accurate.
+      Real acc[kNumCons] = {};
+      const Real gp[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+      for (Real a : gp)
+        for (Real b : gp) {
+          Real q[kNumPrim], u[kNumCons];
+          storePrimitive(state((i + a) / n, (j + b) / n), Vec3::Zero(), q);
+          phys.primToCons(q, u);
+          for (int m = 0; m < kNumCons; ++m) acc[m] += 0.25 * u[m];
+        }
+      for (int m = 0; m < kNumCons; ++m) w(i, j, 0, m) = w0(i, j, 0, m) = acc[m];
+    });
+  }
+  const Real T = (1 / std::sqrt(2.0)) / c;  // the wavelength along n over the speed
+  Real t = 0;
+  while (t < T * (1 - 1e-12)) {
+    const Real dt = std::min(integ.stableDt(U, 0.5), T - t);
+    integ.advance(U, dt);
+    t += dt;
+  }
+  Real e = 0;
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const ConstView w = U[l].constView(), w0 = U0[l].constView();
+    forEachCell(U.validBox(l), [&](int i, int j, int) {
+      e += std::fabs(w(i, j, 0, UMX) / w(i, j, 0, URHO) - w0(i, j, 0, UMX) / w0(i, j, 0, URHO));
+    });
+  }
+  return e / (n * n);
+}
+
+}  // namespace
+
+TEST_CASE("solid 2D: an oblique longitudinal wave converges at second order at the acoustic speed", "[solid]") {
+  // ε = 1e-5: strains far below yield, nonlinear terms O(ε²) below the truncation error.
+  // The limiter clips the sine's extrema slightly, as for the fluid: order ≥ 1.8.
+  const Real eps = 1e-5;
+  const Real e16 = obliqueWaveError(16, eps), e32 = obliqueWaveError(32, eps), e64 = obliqueWaveError(64, eps);
+  INFO("L1(v_x) " << e16 << " " << e32 << " " << e64 << " (amplitude " << eps * 4.7 << ")");
+  CHECK(std::log2(e32 / e64) >= 1.8);
+  CHECK(e64 < 0.01 * eps * 4.0);  // the error at 64² is below 1 % of the velocity amplitude εc ≈ 4.7ε
 }
