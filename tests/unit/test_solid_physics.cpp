@@ -231,3 +231,79 @@ TEST_CASE("solid 2D: an oblique longitudinal wave converges at second order at t
   CHECK(std::log2(e32 / e64) >= 1.8);
   CHECK(e64 < 0.01 * eps * 4.0);  // the error at 64² is below 1 % of the velocity amplitude εc ≈ 4.7ε
 }
+
+namespace {
+
+/// The bar of runBar on n cells along direction a of a periodic 3D grid two cells wide
+/// in the others, the velocity along e_a: the normal velocity of each cell along a.
+std::vector<Real> runBar3(int n, int a, Real u, Real t) {
+  IntVect<3> hi = IntVect<3>::uniform(1);
+  hi[a] = n - 1;
+  std::array<Real, 3> dx;
+  dx.fill(1.0 / n);
+  const ProblemDomain<3> dom(Box<3>(IntVect<3>::zero(), hi), {true, true, true}, {0.0, 0.0, 0.0}, dx);
+  const BoxLayout<3> layout(dom, 64, 1);
+  std::array<std::array<BCKind, 2>, 3> k;
+  for (auto& s : k) s = {BCKind::Periodic, BCKind::Periodic};
+  const PhysBC<3> bc(k, SolidPhysics::parities());
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, SolidOptions{});
+  hydro::LevelIntegrator<3, SolidPhysics> integ(phys, bc);
+  LevelData<3> U(layout, kNumCons, SolidPhysics::kGhost);
+  Vec3 e = Vec3::Zero();
+  e(a) = 1;
+  Real uL[kNumCons], uR[kNumCons];
+  conserved(testing::copperAt(1.0, u * e), uL);
+  conserved(testing::copperAt(1.0, -u * e), uR);
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const View w = U[l].view();
+    forEachCell(U.validBox(l), [&](int i, int j, int kk) {
+      const int idx[3] = {i, j, kk};
+      const Real x = (idx[a] + 0.5) / n;
+      for (int c = 0; c < kNumCons; ++c) w(i, j, kk, c) = x < 0.5 ? uL[c] : uR[c];
+    });
+  }
+  Real time = 0;
+  while (time < t - 1e-14 * t) {
+    const Real dt = std::min(integ.stableDt(U, 0.5), t - time);
+    integ.advance(U, dt);
+    time += dt;
+  }
+  std::vector<Real> v(n);
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const ConstView w = U[l].constView();
+    forEachCell(U.validBox(l), [&](int i, int j, int kk) {
+      const int idx[3] = {i, j, kk};
+      if (idx[(a + 1) % 3] == 0 && idx[(a + 2) % 3] == 0) v[idx[a]] = w(i, j, kk, UMX + a) / w(i, j, kk, URHO);
+    });
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("solid 3D: the bar along x, y or z gives one profile, and the 1D one to second order", "[solid]") {
+  // The three directions exercise each direction's tracing, eigenvectors (column a of g,
+  // σ e_a), parities and fluxes; without transverse variation they must agree to
+  // round-off (1e-12 of u over the run). Against 1D they differ by more: the 3D final
+  // states pass through the transverse correction, which recomputes the traction from
+  // the model (SolidPhysics::correctRow), where the 1D step keeps the characteristically
+  // traced one; the two differ at second order in the jump across a cell, (u/c)² ≈ 1e-4
+  // of the stress scale at a shock. Bound 1e-2 u; the measured difference is reported.
+  const int n = 40;
+  const Real u = 0.05, t = 0.05;
+  const std::vector<Real> v1 = runBar(n, u, t, SolidReconstruction::PLM).v;
+  std::vector<Real> vx;
+  for (int a = 0; a < 3; ++a) {
+    const std::vector<Real> v3 = runBar3(n, a, u, t);
+    if (a == 0) vx = v3;
+    Real d1 = 0, dx = 0;
+    for (int i = 0; i < n; ++i) {
+      d1 = std::max(d1, std::fabs(v3[i] - v1[i]));
+      dx = std::max(dx, std::fabs(v3[i] - vx[i]));
+    }
+    INFO("direction " << a << ": max |v - v_x| = " << dx << ", max |v - v_1D| = " << d1);
+    CHECK(dx <= 1e-12 * u);
+    CHECK(d1 <= 1e-2 * u);
+  }
+}
