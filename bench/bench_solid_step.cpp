@@ -1,0 +1,64 @@
+// One unsplit CTU step of the solid phase on one core (§4.2 with the solid's equations):
+// a 3D periodic copper level of 32³ cells in one box with a small oblique longitudinal
+// wave (elastic), characteristic PLM and the stick Riemann solver; reported as
+// cell-updates per second with the seconds per step of each part (hydro::StepTimers).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+
+#include "grid/BoxLayout.hpp"
+#include "grid/LevelData.hpp"
+#include "hydro/LevelIntegrator.hpp"
+#include "materials/Presets.hpp"
+#include "solid/SolidPhysics.hpp"
+
+using namespace cesf;
+using namespace cesf::solid;
+
+namespace {
+
+void BM_SolidStep3D(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::array<Real, 3> dx;
+  dx.fill(1.0 / n);
+  const ProblemDomain<3> dom(Box<3>(IntVect<3>::zero(), IntVect<3>::uniform(n - 1)), {true, true, true},
+                             {0.0, 0.0, 0.0}, dx);
+  const BoxLayout<3> layout(dom, 32, 1);
+  std::array<std::array<BCKind, 2>, 3> k;
+  for (auto& s : k) s = {BCKind::Periodic, BCKind::Periodic};
+  const PhysBC<3> bc(k, SolidPhysics::parities());
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, SolidOptions{});
+  hydro::LevelIntegrator<3, SolidPhysics> integ(phys, bc);
+  LevelData<3> U(layout, kNumCons, SolidPhysics::kGhost);
+  // A longitudinal wave along (1, 1, 1): g = I − ε n nᵀ sin θ, v = −ε c n sin θ.
+  const Vec3 nrm = Vec3(1, 1, 1).normalized();
+  const Real eps = 1e-4, c = 4.7;
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const View w = U[l].view();
+    forEachCell(U.validBox(l), [&](int i, int j, int kk) {
+      const Real sn = std::sin(2 * M_PI * ((i + 0.5) + (j + 0.5) + (kk + 0.5)) / n);
+      materials::SolidState s;
+      s.g = Mat3::Identity() - eps * sn * nrm * nrm.transpose();
+      s.rho = model->referenceDensity() * s.g.determinant();
+      s.v = -eps * c * sn * nrm;
+      s.e = model->energyWithZeroThermal(s.g, s.Fp, 0.0);
+      Real q[kNumPrim], u[kNumCons];
+      storePrimitive(s, Vec3::Zero(), q);
+      phys.primToCons(q, u);
+      for (int m = 0; m < kNumCons; ++m) w(i, j, kk, m) = u[m];
+    });
+  }
+  const Real dt = integ.stableDt(U, 0.5);
+  for (auto _ : state) integ.advance(U, dt);
+  const double cells = static_cast<double>(layout.numCells());
+  for (const auto& [name, sec] : integ.timers().named())
+    state.counters["s_" + name] = sec / static_cast<double>(state.iterations());
+  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["cells"] = cells;
+}
+
+}  // namespace
+
+BENCHMARK(BM_SolidStep3D)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(2);
