@@ -10,6 +10,7 @@
 #include "app/RunFluidImpl.hpp"
 #include "app/RunSetup.hpp"
 #include "io/Deck.hpp"
+#include "bench_step_counters.hpp"
 #include "../tests/unit/fluid_test_helpers.hpp"
 
 using namespace cesf;
@@ -48,12 +49,8 @@ void BM_FluidStep3D(benchmark::State& state, const char* recon, const char* solv
   fluid::fillFluidInit(U, d, *eos);
   const Real dt = integ.stableDt(U, 0.5);
   for (auto _ : state) integ.advance(U, dt);
-  const double cells = static_cast<double>(layout.numCells());
   // Where a step's time goes: seconds per step in each part (StepTimers).
-  for (const auto& [name, sec] : integ.timers().named())
-    state.counters["s_" + name] = sec / static_cast<double>(state.iterations());
-  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * state.iterations(), benchmark::Counter::kIsRate);
-  state.counters["cells"] = cells;
+  bench::stepCounters(state, integ.timers(), static_cast<double>(layout.numCells()));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "hydro/LevelIntegrator.hpp"
 #include "materials/Presets.hpp"
 #include "solid/SolidPhysics.hpp"
+#include "bench_step_counters.hpp"
 
 using namespace cesf;
 using namespace cesf::solid;
@@ -52,11 +53,8 @@ void BM_SolidStep3D(benchmark::State& state) {
   }
   const Real dt = integ.stableDt(U, 0.5);
   for (auto _ : state) integ.advance(U, dt);
-  const double cells = static_cast<double>(layout.numCells());
-  for (const auto& [name, sec] : integ.timers().named())
-    state.counters["s_" + name] = sec / static_cast<double>(state.iterations());
-  state.counters["cell_updates_per_s"] = benchmark::Counter(cells * state.iterations(), benchmark::Counter::kIsRate);
-  state.counters["cells"] = cells;
+  // Where a step's time goes: seconds per step in each part (StepTimers).
+  bench::stepCounters(state, integ.timers(), static_cast<double>(layout.numCells()));
 }
 
 }  // namespace

@@ -116,19 +116,10 @@ void SolidPhysics::correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, co
     for (int c = 0; c < kNumCons; ++c) U[c] += dU[c][i];
     // Step 2. Back to primitives, the stress recomputed from the model; the traced state
     // is kept where the corrected one is not admissible (ρ, det g, det Fᵖ, 𝓔 finite).
-    bool ok = U[URHO] > 0 && std::isfinite(U[URHO]);
+    bool ok;
+    const materials::SolidState s = detail::stateFromConserved(U, 1, ok);
     Real out[kNumPrim];
     if (ok) {
-      materials::SolidState s;
-      s.rho = U[URHO];
-      const Real inv = 1 / s.rho;
-      for (int c = 0; c < 3; ++c) s.v(c) = U[UMX + c] * inv;
-      s.e = U[UENER] * inv - 0.5 * s.v.squaredNorm();
-      for (int c = 0; c < 9; ++c) {
-        s.g.data()[c] = U[UG + c];
-        s.Fp.data()[c] = U[UFP + c] * inv;
-      }
-      s.kappa = U[URHOK] * inv;
       ok = std::isfinite(s.e) && s.g.determinant() > 0 && s.Fp.determinant() > 0;
       if (ok) {
         try {
@@ -172,17 +163,9 @@ void SolidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, cons
     // (left "−" waves of speed v_d − λ_k < 0, right "+" waves of speed v_d + λ_k > 0).
     const bool fromLeft = st.v(d) >= 0;
     const Real* base = fromLeft ? l : r;
-    SolidWaves w;
-    w.d = d;
-    w.rho = base[QRHO];
-    w.invRho = 1 / w.rho;
-    w.vn = base[QU + d];
-    w.sn = loadVec3(base + QSIG);
-    w.g = loadMat3(base + QG);
     const AcousticSide& S = fromLeft ? L : R;
-    w.lam = S.lam;
-    w.invLam = S.lam.cwiseInverse();
-    w.X = S.X;
+    const SolidWaves w = detail::wavesFrom(d, base[QRHO], base[QU + d], loadVec3(base + QSIG), loadMat3(base + QG),
+                                           S.lam, S.X);
     Real alpha[kNumWaves] = {};
     for (int k = 0; k < 3; ++k) {
       if (fromLeft && w.vn - S.lam(k) < 0) alpha[kWaveMinus + k] = st.cL(k);

@@ -20,42 +20,53 @@ namespace cesf::solid {
 
 namespace detail {
 
-/// The material state of the conserved vector of cell (i, j, k); `ok` false (state
-/// untouched) when ρ ≤ 0 or an entry is not finite.
-inline materials::SolidState stateOf(ConstView U, int i, int j, int k, bool& ok) {
+/// The material state of the conserved vector at u (component c at u[c·stride]); `ok`
+/// false (state untouched) when ρ ≤ 0 or ρ is not finite. No model checks: the callers
+/// decide what to do with an inadmissible state.
+inline materials::SolidState stateFromConserved(const Real* u, std::ptrdiff_t stride, bool& ok) {
   materials::SolidState s;
-  const Real rho = U(i, j, k, URHO);
+  const Real rho = u[URHO * stride];
   ok = rho > 0 && std::isfinite(rho);
   if (!ok) return s;
   const Real inv = 1 / rho;
   s.rho = rho;
-  for (int c = 0; c < 3; ++c) s.v(c) = U(i, j, k, UMX + c) * inv;
-  s.e = U(i, j, k, UENER) * inv - 0.5 * s.v.squaredNorm();  // eq. (99)
+  for (int c = 0; c < 3; ++c) s.v(c) = u[(UMX + c) * stride] * inv;
+  s.e = u[UENER * stride] * inv - 0.5 * s.v.squaredNorm();  // eq. (99)
   for (int c = 0; c < 9; ++c) {
-    s.g.data()[c] = U(i, j, k, UG + c);
-    s.Fp.data()[c] = U(i, j, k, UFP + c) * inv;
+    s.g.data()[c] = u[(UG + c) * stride];
+    s.Fp.data()[c] = u[(UFP + c) * stride] * inv;
   }
-  s.kappa = U(i, j, k, URHOK) * inv;
+  s.kappa = u[URHOK * stride] * inv;
   return s;
+}
+
+/// stateFromConserved of cell (i, j, k) of U.
+inline materials::SolidState stateOf(ConstView U, int i, int j, int k, bool& ok) {
+  return stateFromConserved(&U(i, j, k, 0), U.sn, ok);
+}
+
+/// The SolidWaves of direction d from a state's ρ, v_d, σ e_d, g and its acoustic
+/// decomposition (λ_ac, X_ac).
+inline SolidWaves wavesFrom(int d, Real rho, Real vn, const Vec3& sn, const Mat3& g, const Vec3& lam, const Mat3& X) {
+  SolidWaves w;
+  w.d = d;
+  w.rho = rho;
+  w.invRho = 1 / rho;
+  w.vn = vn;
+  w.sn = sn;
+  w.g = g;
+  w.lam = lam;
+  w.invLam = lam.cwiseInverse();
+  w.X = X;
+  return w;
 }
 
 /// The SolidWaves of direction d of a cell from its q (density, velocity, g) and aux
 /// (σ e_d, acoustic decomposition).
 inline SolidWaves wavesOf(int d, const Real* q, std::ptrdiff_t sq, const Real* a, std::ptrdiff_t sa) {
-  SolidWaves w;
-  w.d = d;
-  w.rho = q[QRHO * sq];
-  w.invRho = 1 / w.rho;
-  w.vn = q[(QU + d) * sq];
-  w.sn = loadVec3(a + (ASIG + 3 * d) * sa, sa);
-  w.g = loadMat3(q + QG * sq, sq);
   const int o = AWAVE + 12 * d;
-  for (int k = 0; k < 3; ++k) {
-    w.lam(k) = a[(o + k) * sa];
-    w.invLam(k) = 1 / w.lam(k);
-  }
-  w.X = loadMat3(a + (o + 3) * sa, sa);
-  return w;
+  return wavesFrom(d, q[QRHO * sq], q[(QU + d) * sq], loadVec3(a + (ASIG + 3 * d) * sa, sa), loadMat3(q + QG * sq, sq),
+                   loadVec3(a + o * sa, sa), loadMat3(a + (o + 3) * sa, sa));
 }
 
 /// Admissible traced state: finite, ρ > 0, det g > 0, det Fᵖ > 0.

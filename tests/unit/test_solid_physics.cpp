@@ -31,17 +31,7 @@ ref::PointState copperMoving(Real u) { return testing::copperAt(1.0, Vec3(u, 0, 
 
 /// U of a point state (eq. 93).
 void conserved(const ref::PointState& s, Real* U) {
-  Real q[kNumPrim];
-  materials::SolidState m = ref::toSolidState(s);
-  storePrimitive(m, s.sigma.col(0), q);
-  U[URHO] = q[QRHO];
-  for (int c = 0; c < 3; ++c) U[UMX + c] = q[QRHO] * q[QU + c];
-  U[UENER] = q[QRHO] * (q[QE] + 0.5 * m.v.squaredNorm());
-  for (int c = 0; c < 9; ++c) {
-    U[UG + c] = q[QG + c];
-    U[UFP + c] = q[QRHO] * q[QFP + c];
-  }
-  U[URHOK] = q[QRHO] * q[QK];
+  storeConserved(materials::toConserved(ref::toSolidState(s)), U);
 }
 
 struct BarRun {
