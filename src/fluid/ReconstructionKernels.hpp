@@ -95,6 +95,67 @@ inline void parabolaEdges(Real q, Real fa, Real fb, Real chi, Real& a, Real& b) 
   b = chi * hi + (1 - chi) * q;
 }
 
+/// The extremum-preserving limiter of Colella & Sekora (J. Comput. Phys. 227 (2008)
+/// 7069–7076), an alternative to eqs. (66)–(69) for smooth data: at a smooth extremum
+/// the paper's limiter (69a) flattens the parabola and the scheme drops to first order
+/// on a few cells per wavelength; this one keeps the parabola where the second
+/// differences around it agree in sign and size. C = 1.25 is their constant (the ratio
+/// of second differences across a smooth extremum that still counts as smooth).
+inline constexpr Real kCSRatio = 1.25;
+
+/// The limited second difference s·min(|d|, C|l|, C|r|) when d, l, r share the sign s,
+/// else 0 (Colella & Sekora eq. 18, at a face).
+inline Real limitedSecond(Real d, Real l, Real r) {
+  if (!((d > 0 && l > 0 && r > 0) || (d < 0 && l < 0 && r < 0))) return 0;
+  return std::copysign(vmin(std::fabs(d), kCSRatio * vmin(std::fabs(l), std::fabs(r))), d);
+}
+/// The limited second difference s·min(|d|, C|c|, C|l|, C|r|) when d, c, l, r share the
+/// sign s, else 0 (Colella & Sekora eq. 22, in a cell).
+inline Real limitedSecond(Real d, Real c, Real l, Real r) {
+  const bool pos = d > 0 && c > 0 && l > 0 && r > 0, neg = d < 0 && c < 0 && l < 0 && r < 0;
+  if (!pos && !neg) return 0;
+  return std::copysign(vmin(std::fabs(d), kCSRatio * vmin(std::fabs(c), vmin(std::fabs(l), std::fabs(r)))), d);
+}
+
+/// The face value between cells b and c of q_a, q_b, q_c, q_d (consecutive cells):
+/// the fourth-order interpolant (67) 7/12 (q_b + q_c) − 1/12 (q_a + q_d) where it lies
+/// between q_b and q_c; otherwise ½(q_b + q_c) − D²/6 with the second difference
+/// D² = 3(q_b − 2f + q_c) limited by the cells' own (Colella & Sekora eqs. 16–19).
+inline Real faceValueCS(Real qa, Real qb, Real qc, Real qd) {
+  const Real f = Real(7.0 / 12.0) * (qb + qc) - Real(1.0 / 12.0) * (qa + qd);
+  if ((f - qb) * (qc - f) >= 0) return f;
+  const Real d2 = limitedSecond(3 * (qb - 2 * f + qc), qa - 2 * qb + qc, qb - 2 * qc + qd);
+  return Real(0.5) * (qb + qc) - d2 / 6;
+}
+
+/// The Colella–Sekora parabola of cell i from q5 = q_{i−2 .. i+2} and its face values
+/// fa = q_{i−½}, fb = q_{i+½}, then the flattening (70). At an extremum (of the face
+/// values or of the cells) the parabola's curvature 6(fa + fb) − 12 q_i is limited by
+/// the three second differences of the cells (their eq. 22) and the edges scaled toward
+/// q_i by the ratio; elsewhere the far edge is pulled in so that the parabola is
+/// monotone (the condition of eq. 69b–c, symmetric form). Returns a = q_{R,i−½},
+/// b = q_{L,i+½}.
+inline void parabolaEdgesCS(const Real* q5, Real fa, Real fb, Real chi, Real& a, Real& b) {
+  const Real q = q5[2];
+  Real lo = fa, hi = fb;
+  const Real dm = q - fa, dp = fb - q;
+  if (dm * dp <= 0 || (q5[3] - q) * (q - q5[1]) <= 0) {
+    // Step 1. An extremum: limit the curvature, keep the parabola's shape.
+    const Real d2 = 6 * (fa + fb) - 12 * q;
+    const Real lim = limitedSecond(d2, q5[1] - 2 * q + q5[3], q5[0] - 2 * q5[1] + q, q - 2 * q5[3] + q5[4]);
+    const Real r = d2 != 0 ? lim / d2 : 0;
+    lo = q - r * dm;
+    hi = q + r * dp;
+  } else {
+    // Step 2. Monotone data: no edge farther from q_i than twice the other.
+    if (std::fabs(dp) >= 2 * std::fabs(dm)) hi = q + 2 * dm;
+    if (std::fabs(dm) >= 2 * std::fabs(dp)) lo = q - 2 * dp;
+  }
+  // Step 3. Eq. (70): flatten toward the cell average.
+  a = chi * lo + (1 - chi) * q;
+  b = chi * hi + (1 - chi) * q;
+}
+
 /// Edges of a row of cells (averages q, low faces fa, high faces fb, chi = nullptr: 1).
 inline void edgesRow(const Real* __restrict q, const Real* __restrict fa, const Real* __restrict fb,
                      const Real* __restrict chi, Real* __restrict a, Real* __restrict b, int n) {

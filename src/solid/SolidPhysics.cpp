@@ -18,13 +18,20 @@
 namespace cesf::solid {
 
 const char* solidReconstructionName(SolidReconstruction r) {
-  return r == SolidReconstruction::Godunov ? "godunov" : "plm";
+  switch (r) {
+    case SolidReconstruction::Godunov: return "godunov";
+    case SolidReconstruction::PLM: return "plm";
+    case SolidReconstruction::PPM: return "ppm";
+    case SolidReconstruction::PPMCS: return "ppm-cs";
+  }
+  return "?";
 }
 
 SolidReconstruction parseSolidReconstruction(const std::string& name) {
-  for (SolidReconstruction r : {SolidReconstruction::Godunov, SolidReconstruction::PLM})
+  for (SolidReconstruction r : {SolidReconstruction::Godunov, SolidReconstruction::PLM, SolidReconstruction::PPM,
+                               SolidReconstruction::PPMCS})
     if (name == solidReconstructionName(r)) return r;
-  throw InputError("unknown solid reconstruction \"" + name + "\": allowed \"godunov\", \"plm\"");
+  throw InputError("unknown solid reconstruction \"" + name + "\": allowed \"godunov\", \"plm\", \"ppm\", \"ppm-cs\"");
 }
 
 void solidAux(const materials::ElasticPlasticSolid& m, const materials::SolidState& s, int dims, Real* a,

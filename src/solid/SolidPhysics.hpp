@@ -3,7 +3,7 @@
 /// \brief The elastic-plastic solid as a Physics of the hydro driver (paper §4.2 with the
 /// solid's equations, §5.1–5.3.3, §6.2.3–6.2.4; Miller & Colella 2001): conserved
 /// variables of eq. (93), primitives of eq. (133), characteristic PLM tracing with the
-/// eigenvectors of eq. (138), the linearized stick Riemann solver inside the solid, and
+/// eigenvectors of eq. (138) (PLM or PPM), the linearized stick Riemann solver inside the solid, and
 /// the plastic return and constraint corrections as sources.
 ///
 /// Aux per cell (computed with q at tⁿ): the stress σ (by columns, σ e_d contiguous), the
@@ -27,11 +27,15 @@
 
 namespace cesf::solid {
 
-/// The solid's reconstructions: piecewise constant (first order) or PLM with van Leer
-/// limiting in the characteristic variables of eq. (138) (eq. 86).
-enum class SolidReconstruction { Godunov, PLM };
+/// The solid's reconstructions, all traced in the characteristic variables of eq. (138).
+enum class SolidReconstruction {
+  Godunov,  ///< piecewise constant (first order)
+  PLM,      ///< piecewise linear, MC-limited characteristic slopes, tracing of eq. (86)
+  PPM,      ///< piecewise parabolic (eqs. 66–73), tracing of eqs. (89)–(90)
+  PPMCS     ///< PPM with the extremum-preserving limiter of Colella & Sekora (2008)
+};
 
-/// "godunov", "plm".
+/// "godunov", "plm", "ppm", "ppm-cs".
 const char* solidReconstructionName(SolidReconstruction r);
 /// The reconstruction of a deck name; InputError listing the allowed names otherwise.
 SolidReconstruction parseSolidReconstruction(const std::string& name);
@@ -71,8 +75,9 @@ class SolidPhysics {
   static constexpr int kNumPrim = solid::kNumPrim;
   static constexpr int kNumAux = kNumSolidAux;
   static constexpr int kNumCarried = kNumSolidCarried;
-  /// PLM reads q at ±1 and the flattening P at ±2 of the cells it traces, which are
-  /// the valid cells grown by 1 (the transverse corrections): 1 + 3 = 4, as the fluid.
+  /// The traced cells are the valid cells grown by 1 (the transverse corrections); PLM
+  /// reads q at ±1 of them, PPM at ±2, and the flattening P at ±3 (eqs. 74, 78):
+  /// 1 + 3 = 4, as the fluid.
   static constexpr int kGhost = 4;
 
   SolidPhysics(std::shared_ptr<const materials::ElasticPlasticSolid> model, SolidOptions opt);
@@ -87,8 +92,8 @@ class SolidPhysics {
   /// χ of eqs. (74)–(78) on −tr σ/3, v_d and ρλ₀² (1 when flattening is off).
   template <int D>
   void flattening(const Box<D>& cells, ConstView q, ConstView a, View chi) const;
-  /// The traced states of direction d (eq. 86, characteristic PLM with the eigenvectors
-  /// of eq. 138, limited by χ), with the half-step source of eq. (136) from the carried
+  /// The traced states of direction d (characteristic PLM, eq. 86, or PPM, eqs. 89–90,
+  /// with the eigenvectors of eq. 138, limited by χ), with the half-step source of eq. (136) from the carried
   /// plastic rates. A traced state that is not admissible (ρ ≤ 0, det g ≤ 0, not finite)
   /// falls back to the cell value.
   template <int D>

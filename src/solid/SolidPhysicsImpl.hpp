@@ -1,7 +1,7 @@
 #pragma once
 /// \file SolidPhysicsImpl.hpp
 /// \brief The box-level operations of SolidPhysics: primitives and aux (eqs. 93, 101,
-/// 139), flattening (eqs. 74–78), characteristic PLM tracing (eqs. 86, 136–138), the
+/// 139), flattening (eqs. 74–78), characteristic PLM and PPM tracing (eqs. 86, 89–90, 136–138), the
 /// plastic return and constraint corrections (§6.2.3), the CFL rate.
 
 #include <algorithm>
@@ -85,6 +85,89 @@ inline bool admissiblePrimitive(const Real* q) {
   return loadMat3(q + QG).determinant() > 0 && loadMat3(q + QFP).determinant() > 0;
 }
 
+/// The PPM face states of one cell in direction d (eqs. 64–73 with the tracing of eqs.
+/// 89–90), in the characteristic variables of eq. (138) with the cell's eigenvectors.
+/// `gather(o, out)` writes the primitive vector (with σ e_d) of the cell o steps along d
+/// (o = ±1, ±2); q0 is the cell's own, w its waves, chi its flattening coefficient; lo
+/// and hi receive the states at the low and high faces.
+///
+/// Eq. (89) with the reference state R: at the high face R is the average (90b) of the
+/// parabola over the last (v_n + λ_ac,0)Δt/Δx of the cell when that fastest speed is
+/// ≥ 0, else the cell value, and q_{L,i+½} = R − Σ_{λ_ν ≥ 0} l_ν·(R − I_ν) r_ν, where I_ν
+/// averages the parabolas over the last λ_ν Δt/Δx. The 27 waves have seven distinct
+/// speeds (v_n, v_n ∓ λ_ac,k), so seven averages at most per face; the fastest wave's own
+/// term vanishes by the choice of R. The low face is the mirror image (λ_ν ≤ 0, 90a).
+/// Components are interpolated one by one, σ e_d among them: with `extremumPreserving`
+/// false as the fluid's (face values (66) of MC-limited slopes, the limiter (69)), else
+/// by the limiter of Colella & Sekora (2008) (ReconstructionKernels.hpp); then the
+/// flattening (70).
+template <class Gather>
+inline void tracePPM(Real dtdx, const Gather& gather, const Real* q0, const SolidWaves& w, Real chi,
+                     bool extremumPreserving, Real* lo, Real* hi) {
+  using namespace fluid::recon;
+  // Step 1. The cells c−2 .. c+2.
+  Real qs[5][kNumPrim];
+  for (int o = -2; o <= 2; ++o) {
+    if (o == 0) {
+      for (int c = 0; c < kNumPrim; ++c) qs[2][c] = q0[c];
+    } else {
+      gather(o, qs[o + 2]);
+    }
+  }
+  // Step 2. The face values at c ∓ ½, the limited and flattened parabola with edges A
+  // (low) and B (high), and its q6 (72c).
+  Real A[kNumPrim], B[kNumPrim], Q6[kNumPrim];
+  if (extremumPreserving) {
+    for (int c = 0; c < kNumPrim; ++c) {
+      const Real q5[5] = {qs[0][c], qs[1][c], qs[2][c], qs[3][c], qs[4][c]};
+      const Real fl = faceValueCS(q5[0], q5[1], q5[2], q5[3]), fh = faceValueCS(q5[1], q5[2], q5[3], q5[4]);
+      parabolaEdgesCS(q5, fl, fh, chi, A[c], B[c]);
+    }
+  } else {
+    // The limited slopes (eqs. 64–65) of c−1, c, c+1, the face values (66), eq. (69).
+    constexpr Real sixth = Real(1) / 6;
+    for (int c = 0; c < kNumPrim; ++c) {
+      Real sl[3];
+      for (int m = 0; m < 3; ++m) sl[m] = vanLeer(qs[m + 1][c] - qs[m][c], qs[m + 2][c] - qs[m + 1][c]);
+      const Real fl = qs[1][c] + Real(0.5) * (qs[2][c] - qs[1][c]) - sixth * (sl[1] - sl[0]);
+      const Real fh = qs[2][c] + Real(0.5) * (qs[3][c] - qs[2][c]) - sixth * (sl[2] - sl[1]);
+      parabolaEdges(q0[c], fl, fh, chi, A[c], B[c]);
+    }
+  }
+  for (int c = 0; c < kNumPrim; ++c) Q6[c] = q6of(q0[c], A[c], B[c]);
+  // Step 3. The seven speeds and the waves of each: group 0 the "0" family (λ = v_n),
+  // groups 1 + k the "−" waves, groups 4 + k the "+" waves.
+  const Real speed[7] = {w.vn,          w.vn - w.lam(0), w.vn - w.lam(1), w.vn - w.lam(2),
+                         w.vn + w.lam(0), w.vn + w.lam(1), w.vn + w.lam(2)};
+  auto waveRange = [](int g, int& j0, int& j1) {
+    j0 = g == 0 ? 0 : (g < 4 ? kWaveMinus + g - 1 : kWavePlus + g - 4);
+    j1 = g == 0 ? kNumZeroWaves : j0 + 1;
+  };
+  // Step 4. One face: R from the fastest wave toward it, then the other waves toward it.
+  auto face = [&](bool high, Real* out) {
+    const int fastest = high ? 4 : 1;
+    auto average = [&](int c, Real lambda) {
+      return high ? averageHigh(A[c], B[c], Q6[c], lambda * dtdx) : averageLow(A[c], B[c], Q6[c], -lambda * dtdx);
+    };
+    auto toward = [&](Real lambda) { return high ? lambda >= 0 : lambda <= 0; };
+    Real R[kNumPrim];
+    for (int c = 0; c < kNumPrim; ++c) R[c] = toward(speed[fastest]) ? average(c, speed[fastest]) : q0[c];
+    Real acc[kNumWaves] = {}, dq[kNumPrim], al[kNumWaves];
+    for (int g = 0; g < 7; ++g) {
+      if (g == fastest || !toward(speed[g])) continue;
+      for (int c = 0; c < kNumPrim; ++c) dq[c] = R[c] - average(c, speed[g]);
+      amplitudes(w, dq, al);
+      int j0, j1;
+      waveRange(g, j0, j1);
+      for (int j = j0; j < j1; ++j) acc[j] = al[j];
+    }
+    synthesize(w, acc, dq);
+    for (int c = 0; c < kNumPrim; ++c) out[c] = R[c] - dq[c];
+  };
+  face(false, lo);
+  face(true, hi);
+}
+
 }  // namespace detail
 
 template <int D>
@@ -121,21 +204,25 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
   const int s[3] = {d == 0, d == 1, d == 2};
   const Real dtdx = dt / dx;
   const bool plm = opt_.reconstruction == SolidReconstruction::PLM;
+  const bool ppm = opt_.reconstruction == SolidReconstruction::PPM || opt_.reconstruction == SolidReconstruction::PPMCS;
+  const bool cs = opt_.reconstruction == SolidReconstruction::PPMCS;
   const bool source = opt_.traceSource && carried.p != nullptr;
   forEachCell(cells, [&](int i, int j, int k) {
     // Step 1. The cell's primitive vector with σ e_d (eq. 133 for n = e_d), and its
-    // neighbours' along d.
-    Real q0[kNumPrim], ql[kNumPrim], qh[kNumPrim];
-    auto gather = [&](int ii, int jj, int kk, Real* out) {
+    // neighbours' along d (±1 for PLM, ±2 for PPM).
+    auto gather = [&](int o, Real* out) {
+      const int ii = i + o * s[0], jj = j + o * s[1], kk = k + o * s[2];
       for (int c = 0; c < QSIG; ++c) out[c] = q(ii, jj, kk, c);
       for (int c = 0; c < 3; ++c) out[QSIG + c] = a(ii, jj, kk, ASIG + 3 * d + c);
     };
-    gather(i, j, k, q0);
+    Real q0[kNumPrim];
+    gather(0, q0);
     Real lo[kNumPrim], hi[kNumPrim];
     for (int c = 0; c < kNumPrim; ++c) lo[c] = hi[c] = q0[c];
     if (plm) {
-      gather(i - s[0], j - s[1], k - s[2], ql);
-      gather(i + s[0], j + s[1], k + s[2], qh);
+      Real ql[kNumPrim], qh[kNumPrim];
+      gather(-1, ql);
+      gather(1, qh);
       // Step 2. Characteristic slopes (eq. 138): α of the one-sided differences, limited
       // wave by wave (the MC limiter of the fluid's PLM) and by χ.
       const SolidWaves w = detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn);
@@ -165,6 +252,9 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
         lo[c] += dm[c];
         hi[c] += dp[c];
       }
+    } else if (ppm) {
+      detail::tracePPM(dtdx, gather, q0, detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn),
+                       chi(i, j, k), cs, lo, hi);
     }
     // Step 4. The half-step source of eq. (136): Fᵖ += Δt/2 h, κ += Δt/2 K from the
     // last step's plastic rates, and the traction by b_n Δt/2 (eq. 137, with Φ = 0),

@@ -116,6 +116,18 @@ TEST_CASE("solid 1D: an impact and a release in copper converge to the exact sol
   // First order (Godunov) errs more than PLM at the same resolution.
   const BarRun g = runBar(200, u, t, SolidReconstruction::Godunov);
   CHECK(g.l1 > b.l1);
+  // Both PPMs: conservative to round-off, and on these discontinuities no worse than 1.5
+  // times PLM's error at 400 cells (measured: 0.71 and 0.75 times; the verification's
+  // impacts at 1600 cells: PPM-CS within 15 % of PLM).
+  for (SolidReconstruction rec : {SolidReconstruction::PPM, SolidReconstruction::PPMCS}) {
+    const BarRun p = runBar(400, u, t, rec);
+    INFO(solidReconstructionName(rec) << " L1(v) " << p.l1 << " (PLM " << c.l1 << ")");
+    CHECK(p.l1 <= 1.5 * c.l1);
+    for (int m : {URHO, UMX, UMY, UMZ, UENER}) {
+      const Real s = std::max(std::fabs(p.before[m]), 0.5 * p.before[URHO] * u);
+      CHECK(std::fabs(p.after[m] - p.before[m]) <= 1e-13 * s);
+    }
+  }
 }
 
 TEST_CASE("solid: the carried plastic rates get physical-boundary ghosts with tensor parities", "[solid]") {
@@ -151,14 +163,16 @@ namespace {
 
 /// L1 error of v_x after one period of a small longitudinal wave along the diagonal of the
 /// periodic unit square, n × n cells (the exact linear solution is the initial state).
-Real obliqueWaveError(int n, Real eps) {
+Real obliqueWaveError(int n, Real eps, SolidReconstruction rec = SolidReconstruction::PLM) {
   const ProblemDomain<2> dom(Box<2>(IntVect<2>::zero(), IntVect<2>::uniform(n - 1)), {true, true}, {0.0, 0.0},
                              {1.0 / n, 1.0 / n});
   const BoxLayout<2> layout(dom, 32, 1);
   std::array<std::array<BCKind, 2>, 2> k{{{BCKind::Periodic, BCKind::Periodic}, {BCKind::Periodic, BCKind::Periodic}}};
   const PhysBC<2> bc(k, SolidPhysics::parities());
   const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
-  const SolidPhysics phys(model, SolidOptions{});
+  SolidOptions opt;
+  opt.reconstruction = rec;
+  const SolidPhysics phys(model, opt);
   hydro::LevelIntegrator<2, SolidPhysics> integ(phys, bc);
   // The wave u = ε n f(n·x − c t), f' = sin(θ), θ = 2π(x + y): g = I − ε n nᵀ sin θ,
   // v = −ε c n sin θ, ρ = ρ₀ det g, 𝓔 on the reference isentrope (zero thermal energy).
@@ -220,6 +234,19 @@ TEST_CASE("solid 2D: an oblique longitudinal wave converges at second order at t
   INFO("L1(v_x) " << e16 << " " << e32 << " " << e64 << " (amplitude " << eps * 4.7 << ")");
   CHECK(std::log2(e32 / e64) >= 1.8);
   CHECK(e64 < 0.01 * eps * 4.0);  // the error at 64² is below 1 % of the velocity amplitude εc ≈ 4.7ε
+}
+
+TEST_CASE("solid 2D: PPM with the Colella-Sekora limiter keeps second order at the wave's extrema", "[solid]") {
+  // The same wave: the extremum-preserving parabolas do not clip the sine's extrema, so
+  // the order is the scheme's 2 (≥ 1.9 for the O(h³) terms at 32–64), and the error is
+  // below PLM's at the same grid (PLM clips: its order here is 1.80–1.94).
+  const Real eps = 1e-5;
+  const Real e32 = obliqueWaveError(32, eps, SolidReconstruction::PPMCS);
+  const Real e64 = obliqueWaveError(64, eps, SolidReconstruction::PPMCS);
+  const Real p64 = obliqueWaveError(64, eps, SolidReconstruction::PLM);
+  INFO("PPM-CS L1(v_x) " << e32 << " " << e64 << ", PLM at 64: " << p64);
+  CHECK(std::log2(e32 / e64) >= 1.9);
+  CHECK(e64 < p64);
 }
 
 namespace {
