@@ -1,0 +1,83 @@
+#include "coupling/CutCellUpdate.hpp"
+
+#include <vector>
+
+#include "core/Error.hpp"
+
+namespace cesf::coupling {
+
+template <int D>
+void hybridUpdate(const Box<D>& cells, const CutCellInputs<D>& in, View Uref, View deficit) {
+  Real V = 1;
+  for (int d = 0; d < D; ++d) V *= in.dx[d];
+  const Real iV = 1 / V;
+  forEachCell(cells, [&](int i, int j, int k) {
+    const Real l0 = in.frac0(i, j, k), l1 = in.frac1(i, j, k);
+    const Real aB = in.boundaryAperture(i, j, k);
+    for (int n = 0; n < in.ncomp; ++n) {
+      // Eq. (11) times Λⁿ⁺¹ and eq. (13).
+      Real fluxes = 0, nc = 0;
+      for (int d = 0; d < D; ++d) {
+        const int hi[3] = {i + (d == 0), j + (d == 1), k + (d == 2)};
+        const Real fl = in.flux[d](i, j, k, n), fh = in.flux[d](hi[0], hi[1], hi[2], n);
+        fluxes += in.aperture[d](hi[0], hi[1], hi[2]) * fh - in.aperture[d](i, j, k) * fl;
+        nc += in.dt / in.dx[d] * (fh - fl);
+      }
+      if (aB != 0) fluxes += aB * in.boundaryFlux(i, j, k, n);
+      const Real u0 = in.U0(i, j, k, n);
+      const Real lc = (l1 - l0) * u0 + iV * fluxes;
+      // Eq. (14): the stable preliminary update; eq. (15): what it lacks.
+      Uref(i, j, k, n) = u0 - lc - (1 - l1) * nc;
+      deficit(i, j, k, n) = V * (1 - l1) * (l1 * nc - lc);
+    }
+  });
+}
+
+template <int D>
+void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Uref, ConstView deficit, int rhoComp,
+                  const std::array<Real, D>& dx, View U1, Real* unplaced) {
+  Real V = 1;
+  for (int d = 0; d < D; ++d) V *= dx[d];
+  const int rj = D > 1 ? 1 : 0, rk = D > 2 ? 1 : 0;
+  auto weight = [&](int i, int j, int k) { return frac1(i, j, k) > 0 ? Uref(i, j, k, rhoComp) : Real(0); };
+  // Step 1. W of eq. (17) on the cells grown by 1 (the neighbours whose deficits are gathered).
+  const Box<D> g1 = grow(cells, 1);
+  FArray<D> W(g1, 1, 0.0);
+  const View w = W.view();
+  forEachCell(g1, [&](int i, int j, int k) {
+    Real s = 0;
+    for (int c = -rk; c <= rk; ++c)
+      for (int b = -rj; b <= rj; ++b)
+        for (int a = -1; a <= 1; ++a) s += frac1(i + a, j + b, k + c) * V * weight(i + a, j + b, k + c);
+    w(i, j, k) = s;
+  });
+  if (unplaced)
+    for (int n = 0; n < ncomp; ++n) unplaced[n] = 0;
+  // Step 2. Eq. (16) as a gather: each cell takes w_c δM_l / W_l from every neighbour l.
+  forEachCell(cells, [&](int i, int j, int k) {
+    const Real wc = weight(i, j, k);
+    for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) = Uref(i, j, k, n);
+    if (unplaced && !(w(i, j, k) > 0))
+      for (int n = 0; n < ncomp; ++n) unplaced[n] += deficit(i, j, k, n);
+    if (!(wc > 0)) return;
+    for (int c = -rk; c <= rk; ++c)
+      for (int b = -rj; b <= rj; ++b)
+        for (int a = -1; a <= 1; ++a) {
+          const Real Wl = w(i + a, j + b, k + c);
+          if (!(Wl > 0)) continue;
+          const Real s = wc / Wl;
+          for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) += s * deficit(i + a, j + b, k + c, n);
+        }
+  });
+}
+
+#define CESF_INSTANTIATE_CUTCELL(D)                                                                      \
+  template void hybridUpdate<D>(const Box<D>&, const CutCellInputs<D>&, View, View);                   \
+  template void redistribute<D>(const Box<D>&, int, ConstView, ConstView, ConstView, int,               \
+                                const std::array<Real, D>&, View, Real*);
+CESF_INSTANTIATE_CUTCELL(1)
+CESF_INSTANTIATE_CUTCELL(2)
+CESF_INSTANTIATE_CUTCELL(3)
+#undef CESF_INSTANTIATE_CUTCELL
+
+}  // namespace cesf::coupling
