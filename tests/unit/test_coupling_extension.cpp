@@ -128,7 +128,7 @@ TEST_CASE("extension: Pilliod's averaging keeps the length of vectors (Fig. 8)",
   CHECK(mom(q.U.view(), 1, 0, 0).norm() == 0);
 }
 
-TEST_CASE("extension: rotating the vectors rotates the extension; the 3D classes are symmetric", "[coupling]") {
+TEST_CASE("extension: rotating the vectors rotates the extension, and the 3D classes are symmetric", "[coupling]") {
   // A ball of present cells in 3D with a swirling momentum field: the extended momenta
   // of the rotated field are the rotated extended momenta (Pilliod's lengths are
   // rotation invariant), and the classes are invariant under permutations of the axes.
