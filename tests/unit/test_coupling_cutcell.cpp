@@ -10,6 +10,7 @@
 
 #include "coupling/BoundaryFlux.hpp"
 #include "coupling/CutCellUpdate.hpp"
+#include "coupling_test_helpers.hpp"
 #include "fluid/FluidVars.hpp"
 
 using namespace cesf;
@@ -20,47 +21,8 @@ namespace {
 constexpr Real kEps = std::numeric_limits<Real>::epsilon();
 constexpr int NC = fluid::kNumCons;
 
-/// The arrays of a 1D cut-cell problem on cells 0..n−1 (data on the cells grown by 2).
-struct Problem1D {
-  Box<1> cells, data, faces;
-  FArray<1> U0, F, A, FB, AB, l0, l1, Uref, dM, U1;
-  Real dt, dx;
-  Problem1D(int n, Real dt_, Real dx_)
-      : cells(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)),
-        data(grow(cells, 2)),
-        faces(surroundingNodes(grow(cells, 1), 0)),
-        U0(data, NC, 0.0), F(faces, NC, 0.0), A(faces, 1, 0.0), FB(data, NC, 0.0), AB(data, 1, 0.0),
-        l0(data, 1, 0.0), l1(data, 1, 0.0), Uref(data, NC, 0.0), dM(data, NC, 0.0), U1(data, NC, 0.0),
-        dt(dt_), dx(dx_) {}
-  void run() {
-    CutCellInputs<1> in;
-    in.ncomp = NC;
-    in.U0 = U0.view();
-    in.flux = {F.view()};
-    in.aperture = {A.view()};
-    in.boundaryFlux = FB.view();
-    in.boundaryAperture = AB.view();
-    in.frac0 = l0.view();
-    in.frac1 = l1.view();
-    in.dt = dt;
-    in.dx = {dx};
-    // The cells only: outside them is the domain boundary (no deficits to gather).
-    hybridUpdate<1>(cells, in, Uref.view(), dM.view());
-    redistribute<1>(cells, NC, l1.view(), Uref.view(), dM.view(), fluid::URHO, {dx}, U1.view(), unplaced);
-  }
-  Real unplaced[NC] = {};
-};
-
-/// The Euler flux (eq. 91) of a uniform state (ρ, u, P) of an ideal gas with γ.
-void eulerState(Real rho, Real u, Real p, Real gamma, Real* U, Real* F) {
-  const Real E = p / ((gamma - 1) * rho) + 0.5 * u * u;
-  const Real Uv[NC] = {rho, rho * u, 0, 0, rho * E, 0};
-  const Real Fv[NC] = {rho * u, rho * u * u + p, 0, 0, (rho * E + p) * u, 0};
-  for (int n = 0; n < NC; ++n) {
-    U[n] = Uv[n];
-    F[n] = Fv[n];
-  }
-}
+using Problem1D = testing::CutCell1D;
+using testing::eulerState;
 
 }  // namespace
 
