@@ -5,8 +5,11 @@
 /// conservative update (eq. 24), the normalization by the moduli (eqs. 25–26) and the
 /// flooring (eq. 27).
 
+#include <functional>
+#include <optional>
 #include <vector>
 
+#include "advection/FaceVelocity.hpp"
 #include "advection/FaceVelocityCache.hpp"
 #include "advection/VelocityField.hpp"
 #include "grid/LevelData.hpp"
@@ -33,8 +36,10 @@ struct VofStepStats {
 };
 
 /// Advances the phase fractions Λ^α (the N components of a LevelData) by one step of
-/// eq. 23a with a prescribed velocity field (face averages from
-/// advection::VelocityField, circumventing eq. 28 as the paper's Fig. 5 test does).
+/// eq. 23a, either with a prescribed velocity field (face averages from
+/// advection::VelocityField, circumventing eq. 28 as the paper's Fig. 5 test does) or
+/// with face velocities from data (the coupled step: the interface velocity of eq. 153
+/// averaged to the faces by eq. 28, `advection::averageToFaces`).
 ///
 /// With N = 2 only phase 0 is reconstructed and carried; phase 1 is 1 − Λ⁰ at every
 /// stage (the paper's remark after eq. 40: 𝒱¹ = 𝒱^tot − 𝒱⁰). With N > 2 every phase has
@@ -48,6 +53,13 @@ class VofAdvection {
  public:
   /// Keeps references to `field` and `bc` (scalar parities), which must outlive it.
   VofAdvection(const advection::VelocityField& field, const PhysBC<D>& bc, VofOptions opt = {});
+  /// Without a prescribed field: the face velocities come with each step (the data
+  /// overloads of stableDt and advance). Keeps a reference to `bc`.
+  explicit VofAdvection(const PhysBC<D>& bc, VofOptions opt = {});
+
+  /// Face velocities from data: one FaceVelocity per local box of the fractions, on the
+  /// box's valid cells grown by 1 (the faces its flux pieces reach).
+  using FaceVelocities = std::vector<advection::FaceVelocity<D>>;
 
   /// Ghost cells the fractions need: the ELVIRA stencil radius plus one (the flux
   /// pieces of a face reach the neighbours of its upwind cell).
@@ -62,11 +74,16 @@ class VofAdvection {
   /// (advection::lookAheadStableDt). Global (exchanges ghosts: collective); the largest
   /// finite Real when there is no interface or the velocity vanishes there.
   Real stableDt(LevelData<D>& frac, Real t);
+  /// The same for face velocities from data (held over the step).
+  Real stableDt(LevelData<D>& frac, const FaceVelocities& u);
 
   /// One step from t to t + dt with the face velocities at t + dt/2. `moduli` (N
   /// components, cell-centred, on the same layout) are the M^α of eqs. 23b and 26; null
   /// means equal moduli.
   VofStepStats advance(LevelData<D>& frac, Real t, Real dt, const LevelData<D>* moduli = nullptr);
+  /// One step of length dt with face velocities from data (the half-step velocities of
+  /// the coupled step).
+  VofStepStats advance(LevelData<D>& frac, Real dt, const FaceVelocities& u, const LevelData<D>* moduli = nullptr);
 
   /// The ELVIRA planes of the reconstructed phases of the current fractions, for every
   /// valid cell of local box l: one FArray per reconstructed phase (D + 1 components,
@@ -86,10 +103,16 @@ class VofAdvection {
   /// The reconstructed components for N phases: {0} for N = 2, all otherwise.
   static std::vector<int> reconstructed(int nPhases);
   void reconstructBox(const LevelData<D>& frac, int l, const Box<D>& region, Planes& p) const;
+  /// The face velocities of local box l, as views.
+  using VelocityOf = std::function<std::array<ConstView, D>(int l)>;
+  Real stableRate(LevelData<D>& frac, const std::vector<FArray<D>>& near, const VelocityOf& u) const;
+  std::vector<FArray<D>> cellsNearInterfaces(LevelData<D>& frac) const;
+  VofStepStats advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& u, const LevelData<D>* moduli);
+  advection::FaceVelocityCache<D>& cache();
 
   const PhysBC<D>& bc_;
   VofOptions opt_;
-  advection::FaceVelocityCache<D> velocity_;
+  std::optional<advection::FaceVelocityCache<D>> velocity_;
   FArray<D> active_;  ///< scratch: markActiveCells of the current box
 };
 

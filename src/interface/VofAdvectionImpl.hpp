@@ -15,9 +15,20 @@ namespace cesf::interface {
 
 template <int D>
 VofAdvection<D>::VofAdvection(const advection::VelocityField& field, const PhysBC<D>& bc, VofOptions opt)
-    : bc_(bc), opt_(opt), velocity_(field) {
+    : VofAdvection(bc, opt) {
+  velocity_.emplace(field);
+}
+
+template <int D>
+VofAdvection<D>::VofAdvection(const PhysBC<D>& bc, VofOptions opt) : bc_(bc), opt_(opt) {
   if (!(opt_.floor >= 0 && opt_.floor < 0.5))
     throw InputError("vof floor epsilon must be in [0, 0.5), got " + std::to_string(opt_.floor));
+}
+
+template <int D>
+advection::FaceVelocityCache<D>& VofAdvection<D>::cache() {
+  if (!velocity_) throw LogicError("VofAdvection: no prescribed velocity field; pass the face velocities");
+  return *velocity_;
 }
 
 template <int D>
@@ -29,34 +40,52 @@ std::vector<int> VofAdvection<D>::reconstructed(int nPhases) {
 }
 
 template <int D>
-Real VofAdvection<D>::stableDt(LevelData<D>& frac, Real t) {
+std::vector<FArray<D>> VofAdvection<D>::cellsNearInterfaces(LevelData<D>& frac) const {
   frac.exchange();
   bc_.fill(frac);
   const int r = 2;
   CESF_REQUIRE(frac.ghost().min() >= r, "VofAdvection::stableDt: the fractions have too few ghost cells");
-  // Step 1. The cells within r cells of an interface, per local box.
   std::vector<FArray<D>> near(static_cast<std::size_t>(frac.numLocal()));
   for (int l = 0; l < frac.numLocal(); ++l) markActiveCells<D>(frac[l].view(), frac.nComp(), frac.validBox(l), r, near[l]);
-  // Step 2. Their CTU rate at time τ, max over d of max(|u_lo|, |u_hi|)/dx_d; looked
-  // ahead over the step for a time-dependent field.
-  auto rateAt = [&](Real tau) {
-    Real rate = 0;
-    for (int l = 0; l < frac.numLocal(); ++l) {
-      const auto u = velocity_.get(frac, l, 1, tau).views();
-      const ConstView act = near[l].view();
-      const std::array<Real, D>& dx = frac.domain().dx();
-      forEachCell(frac.validBox(l), [&](int i, int j, int k) {
-        if (act(i, j, k) == 0) return;
-        for (int d = 0; d < D; ++d) {
-          int c1[3] = {i, j, k};
-          ++c1[d];
-          rate = std::max(rate, std::max(std::fabs(u[d](i, j, k)), std::fabs(u[d](c1[0], c1[1], c1[2]))) / dx[d]);
-        }
-      });
-    }
-    return mpi::allMax(rate);
-  };
-  return advection::lookAheadStableDt(rateAt, t, velocity_.field().timeDependent());
+  return near;
+}
+
+template <int D>
+Real VofAdvection<D>::stableRate(LevelData<D>& frac, const std::vector<FArray<D>>& near, const VelocityOf& uOf) const {
+  // The CTU rate of the cells near an interface: max over d of max(|u_lo|, |u_hi|)/dx_d.
+  Real rate = 0;
+  for (int l = 0; l < frac.numLocal(); ++l) {
+    const auto u = uOf(l);
+    const ConstView act = near[l].view();
+    const std::array<Real, D>& dx = frac.domain().dx();
+    forEachCell(frac.validBox(l), [&](int i, int j, int k) {
+      if (act(i, j, k) == 0) return;
+      for (int d = 0; d < D; ++d) {
+        int c1[3] = {i, j, k};
+        ++c1[d];
+        rate = std::max(rate, std::max(std::fabs(u[d](i, j, k)), std::fabs(u[d](c1[0], c1[1], c1[2]))) / dx[d]);
+      }
+    });
+  }
+  return mpi::allMax(rate);
+}
+
+template <int D>
+Real VofAdvection<D>::stableDt(LevelData<D>& frac, Real t) {
+  advection::FaceVelocityCache<D>& c = cache();
+  // Step 1. The cells within two cells of an interface, per local box.
+  const std::vector<FArray<D>> near = cellsNearInterfaces(frac);
+  // Step 2. Their CTU rate at time τ, looked ahead over the step for a time-dependent field.
+  auto rateAt = [&](Real tau) { return stableRate(frac, near, [&](int l) { return c.get(frac, l, 1, tau).views(); }); };
+  return advection::lookAheadStableDt(rateAt, t, c.field().timeDependent());
+}
+
+template <int D>
+Real VofAdvection<D>::stableDt(LevelData<D>& frac, const FaceVelocities& u) {
+  CESF_REQUIRE(static_cast<int>(u.size()) == frac.numLocal(), "VofAdvection::stableDt: one FaceVelocity per local box");
+  const std::vector<FArray<D>> near = cellsNearInterfaces(frac);
+  const Real rate = stableRate(frac, near, [&](int l) { return u[l].views(); });
+  return rate > 0 ? 1 / rate : std::numeric_limits<Real>::max();
 }
 
 template <int D>
@@ -80,6 +109,21 @@ std::vector<typename VofAdvection<D>::Planes> VofAdvection<D>::planesOfLevel(Lev
 
 template <int D>
 VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real t, Real dt, const LevelData<D>* moduli) {
+  advection::FaceVelocityCache<D>& c = cache();
+  return advanceWith(frac, dt, [&](int l) { return c.get(frac, l, 1, t + Real(0.5) * dt).views(); }, moduli);
+}
+
+template <int D>
+VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVelocities& u, const LevelData<D>* moduli) {
+  CESF_REQUIRE(static_cast<int>(u.size()) == frac.numLocal(), "VofAdvection::advance: one FaceVelocity per local box");
+  for (int l = 0; l < frac.numLocal(); ++l)
+    CESF_REQUIRE(u[l].cells().contains(grow(frac.validBox(l), 1)),
+                 "VofAdvection::advance: the face velocities must cover the valid cells grown by 1");
+  return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli);
+}
+
+template <int D>
+VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& uOf, const LevelData<D>* moduli) {
   CESF_REQUIRE(frac.ghost().min() >= ghostWidth(), "VofAdvection::advance: the fractions have too few ghost cells");
   CESF_REQUIRE(frac.nComp() >= 2, "VofAdvection::advance: needs at least two phases");
   const int nPh = frac.nComp();
@@ -110,7 +154,7 @@ VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real t, Real dt, const
     // Step 3. The flux volumes of every face of the valid cells (eqs. 28–40), with the
     // face velocities at the half step.
     VofFluxInput<D> in;
-    in.u = velocity_.get(frac, l, 1, t + Real(0.5) * dt).views();
+    in.u = uOf(l);
     in.frac = frac[l].view();
     for (const auto& p : planes.planes) in.planes.push_back(p.view());
     in.planeComp = planes.comp;

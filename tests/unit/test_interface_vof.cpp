@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "advection/CellToFace.hpp"
+#include "core/Error.hpp"
 #include "advection/VelocityField.hpp"
 #include "grid/BoxLayout.hpp"
 #include "grid/LevelData.hpp"
@@ -310,4 +311,33 @@ TEST_CASE("vof: eq. 28 averages cell velocities to faces", "[interface][vof]") {
   forEachCell(fv.u[0].box(), [&](int i, int j, int k) { CHECK(u[0](i, j, k) == Approx(2.0 * (i - 0.5) + 0.5 * j)); });
   forEachCell(fv.u[1].box(), [&](int i, int j, int k) { CHECK(u[1](i, j, k) == Approx(-1.0 * (j - 0.5) + 3.0 * k)); });
   forEachCell(fv.u[2].box(), [&](int i, int j, int k) { CHECK(u[2](i, j, k) == Approx(0.25 * (k - 0.5))); });
+}
+
+TEST_CASE("vof: face velocities from data give the field's step bit for bit", "[interface][vof]") {
+  // The coupled step passes face velocities it computed (eq. 28 from the interface
+  // velocity); given the same numbers as the prescribed field's face averages at the
+  // half step, the step is the same to the last bit, on several boxes.
+  VofRun<2> a(32, 16, BCKind::Outflow), b(32, 16, BCKind::Outflow);
+  fillBall<2>(a, {0.5, 0.7, 0}, 0.18);
+  fillBall<2>(b, {0.5, 0.7, 0}, 0.18);
+  const auto field = advection::makeVelocityField(rotation({0.5, 0.5, 0}, {0, 0, 2 * M_PI}));
+  interface::VofAdvection<2> prescribed(*field, a.bc), fromData(b.bc);
+  const Real dt = 0.7 * prescribed.stableDt(a.frac, 0);
+  for (int s = 0; s < 4; ++s) {
+    interface::VofAdvection<2>::FaceVelocities u(static_cast<std::size_t>(b.frac.numLocal()));
+    for (int l = 0; l < b.frac.numLocal(); ++l) {
+      u[l].define(grow(b.frac.validBox(l), 1));
+      advection::fillFaceVelocity<2>(u[l], *field, b.domain, (s + 0.5) * dt);
+    }
+    if (s == 0) CHECK(fromData.stableDt(b.frac, u) > 0);
+    const auto sa = prescribed.advance(a.frac, s * dt, dt);
+    const auto sb = fromData.advance(b.frac, dt, u);
+    CHECK(sa.mixedCells == sb.mixedCells);
+  }
+  for (int l = 0; l < a.frac.numLocal(); ++l) {
+    const ConstView va = a.frac[l].view(), vb = b.frac[l].view();
+    forEachCell(a.frac.validBox(l), [&](int i, int j, int k) { CHECK(va(i, j, k, 0) == vb(i, j, k, 0)); });
+  }
+  // Without a field the prescribed-field calls are a logic error.
+  CHECK_THROWS_AS(fromData.stableDt(b.frac, 0.0), LogicError);
 }
