@@ -1,0 +1,91 @@
+#include "coupling/InterfaceFields.hpp"
+
+#include <vector>
+
+#include "coupling/Extension.hpp"
+
+namespace cesf::coupling {
+
+namespace {
+
+/// Runs f(a, b, c) over the (2r+1)^D neighbourhood of (i, j, k).
+template <int D, class F>
+void forNeighbours(int i, int j, int k, int r, F&& f) {
+  const int rj = D > 1 ? r : 0, rk = D > 2 ? r : 0;
+  for (int c = -rk; c <= rk; ++c)
+    for (int b = -rj; b <= rj; ++b)
+      for (int a = -r; a <= r; ++a) f(i + a, j + b, k + c);
+}
+
+bool extended(int c) { return c == kExtended1 || c == kExtended2; }
+
+}  // namespace
+
+template <int D>
+void phaseMasks(const Box<D>& region, ConstView cls, int reach, View present, View firstOrder) {
+  forEachCell(region, [&](int i, int j, int k) {
+    const int c = int(cls(i, j, k));
+    present(i, j, k) = (c == kPresent || extended(c)) ? 1 : 0;
+    bool near = extended(c);
+    if (c == kPresent)
+      forNeighbours<D>(i, j, k, reach, [&](int a, int b, int e) { near = near || extended(int(cls(a, b, e))); });
+    firstOrder(i, j, k) = near ? 1 : 0;
+  });
+}
+
+template <int D>
+void interfaceVelocityField(const Box<D>& cells, ConstView materialFrac, ConstView hasStar, ConstView vStar,
+                            ConstView vMaterial, View out) {
+  // Step 1. Eqs. (153b) and (152) where a material is; the rest is filled by Step 2.
+  const Box<D> g2 = grow(cells, 2);
+  FArray<D> cls(g2, 1, 0.0), frac(g2, 1, 0.0), v(g2, 3, 0.0);
+  const View V = v.view(), L = frac.view();
+  forEachCell(g2, [&](int i, int j, int k) {
+    const bool star = hasStar(i, j, k) > 0, mat = materialFrac(i, j, k) > 0;
+    L(i, j, k) = star ? Real(1) : materialFrac(i, j, k);  // a solved interface counts as data
+    for (int c = 0; c < 3; ++c) V(i, j, k, c) = star ? vStar(i, j, k, c) : (mat ? vMaterial(i, j, k, c) : Real(0));
+  });
+  // Step 2. The extension of §4.1 into the cells where only vacuum is (Pilliod: the
+  // velocity is a vector).
+  ExtensionSpec spec;
+  spec.ncomp = 3;
+  spec.vectors.push_back({0, 1, 2});
+  extendStates<D>(cells, frac.view(), V, cls.view(), spec);
+  forEachCell(grow(cells, 1), [&](int i, int j, int k) {
+    for (int c = 0; c < 3; ++c) out(i, j, k, c) = int(cls.view()(i, j, k)) == kAbsent ? Real(0) : V(i, j, k, c);
+  });
+}
+
+template <int D>
+long estimateMissingBoundaryFlux(const Box<D>& cells, int ncomp, ConstView AB, View hasFB, View FB) {
+  long unresolved = 0;
+  std::vector<Real> sum(ncomp);
+  forEachCell(cells, [&](int i, int j, int k) {
+    if (AB(i, j, k) == 0 || hasFB(i, j, k) != 0) return;
+    std::fill(sum.begin(), sum.end(), 0);
+    int count = 0;
+    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int e) {
+      if (hasFB(a, b, e) != 1) return;  // computed ones only, not other estimates
+      for (int n = 0; n < ncomp; ++n) sum[n] += FB(a, b, e, n);
+      ++count;
+    });
+    if (count == 0) {
+      ++unresolved;
+      return;
+    }
+    for (int n = 0; n < ncomp; ++n) FB(i, j, k, n) = sum[n] / count;
+    hasFB(i, j, k) = 2;
+  });
+  return unresolved;
+}
+
+#define CESF_INSTANTIATE_FIELDS(D)                                                                            \
+  template void phaseMasks<D>(const Box<D>&, ConstView, int, View, View);                                     \
+  template void interfaceVelocityField<D>(const Box<D>&, ConstView, ConstView, ConstView, ConstView, View); \
+  template long estimateMissingBoundaryFlux<D>(const Box<D>&, int, ConstView, View, View);
+CESF_INSTANTIATE_FIELDS(1)
+CESF_INSTANTIATE_FIELDS(2)
+CESF_INSTANTIATE_FIELDS(3)
+#undef CESF_INSTANTIATE_FIELDS
+
+}  // namespace cesf::coupling

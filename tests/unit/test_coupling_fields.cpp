@@ -1,0 +1,70 @@
+// Cell fields of the coupled step (src/coupling/InterfaceFields.hpp): the driver's masks
+// of a phase, the interface velocity field extended into vacuum, and the estimated F^B of
+// §6.2.2.
+#include <catch2/catch.hpp>
+
+#include "coupling/Extension.hpp"
+#include "coupling/InterfaceFields.hpp"
+
+using namespace cesf;
+using namespace cesf::coupling;
+
+TEST_CASE("coupled fields: present and first-order masks from the classes", "[coupling]") {
+  const Box<1> cells(IntVect<1>::zero(), IntVect<1>::uniform(9));
+  FArray<1> cls(grow(cells, 2), 1, 0.0), present(cells, 1, -1.0), first(cells, 1, -1.0);
+  const int c[10] = {kAbsent, kExtended2, kExtended1, kPresent, kPresent, kPresent, kPresent, kExtended1, kExtended2, kAbsent};
+  for (int i = 0; i < 10; ++i) cls.view()(i, 0, 0) = c[i];
+  phaseMasks<1>(cells, cls.view(), 1, present.view(), first.view());
+  const int p[10] = {0, 1, 1, 1, 1, 1, 1, 1, 1, 0}, f[10] = {0, 1, 1, 1, 0, 0, 1, 1, 1, 0};
+  for (int i = 0; i < 10; ++i) {
+    CHECK(present.view()(i, 0, 0) == p[i]);
+    CHECK(first.view()(i, 0, 0) == f[i]);
+  }
+  // A PPM reach of 2 makes cells 4 and 5 first order too (an extended cell two away).
+  phaseMasks<1>(cells, cls.view(), 2, present.view(), first.view());
+  CHECK(first.view()(4, 0, 0) == 1);
+  CHECK(first.view()(5, 0, 0) == 1);
+}
+
+TEST_CASE("coupled fields: the interface velocity is extended into vacuum (§5.3.4)", "[coupling]") {
+  // Solid on cells ≤ 5 moving at 0.1, its interface in cell 5 moving at 0.3 (eq. 153),
+  // vacuum beyond: the two vacuum cells next to it carry 0.3, so eq. 28 gives the face
+  // between cells 5 and 6 the interface's velocity.
+  const Box<1> cells(IntVect<1>::zero(), IntVect<1>::uniform(11)), data = grow(cells, 2);
+  FArray<1> mf(data, 1, 0.0), has(data, 1, 0.0), vs(data, 3, 0.0), vm(data, 3, 0.0), out(grow(cells, 1), 3, -1.0);
+  forEachCell(data, [&](int i, int, int) {
+    if (i <= 5) {
+      mf.view()(i, 0, 0) = i == 5 ? 0.4 : 1.0;
+      vm.view()(i, 0, 0, 0) = 0.1;
+    }
+  });
+  has.view()(5, 0, 0) = 1;
+  vs.view()(5, 0, 0, 0) = 0.3;
+  interfaceVelocityField<1>(cells, mf.view(), has.view(), vs.view(), vm.view(), out.view());
+  CHECK(out.view()(4, 0, 0, 0) == 0.1);  // eq. 152: the material velocity
+  CHECK(out.view()(5, 0, 0, 0) == 0.3);  // eq. 153
+  CHECK(out.view()(6, 0, 0, 0) == Approx(0.3).epsilon(1e-15));
+  CHECK(out.view()(7, 0, 0, 0) == Approx(0.3).epsilon(1e-15));
+  CHECK(out.view()(8, 0, 0, 0) == 0);  // beyond the two-cell border
+  CHECK(0.5 * (out.view()(5, 0, 0, 0) + out.view()(6, 0, 0, 0)) == Approx(0.3).epsilon(1e-15));
+}
+
+TEST_CASE("coupled fields: a missing F^B is the mean of the neighbours' (§6.2.2)", "[coupling]") {
+  const Box<2> cells(IntVect<2>::zero(), IntVect<2>::uniform(4));
+  FArray<2> AB(grow(cells, 1), 1, 0.0), has(grow(cells, 1), 1, 0.0), FB(grow(cells, 1), 2, 0.0);
+  // F^B computed in (1, 1) and (2, 2); (2, 1) has A^B but no F^B; (4, 4) has A^B and no neighbour.
+  for (auto [i, j, v] : {std::tuple{1, 1, 1.0}, std::tuple{2, 2, 3.0}}) {
+    has.view()(i, j, 0) = 1;
+    AB.view()(i, j, 0) = 0.1;
+    FB.view()(i, j, 0, 0) = v;
+    FB.view()(i, j, 0, 1) = -v;
+  }
+  AB.view()(2, 1, 0) = 0.05;
+  AB.view()(4, 4, 0) = 0.05;
+  const long unresolved = estimateMissingBoundaryFlux<2>(cells, 2, AB.view(), has.view(), FB.view());
+  CHECK(unresolved == 1);
+  CHECK(FB.view()(2, 1, 0, 0) == 2.0);
+  CHECK(FB.view()(2, 1, 0, 1) == -2.0);
+  CHECK(has.view()(2, 1, 0) == 2);
+  CHECK(has.view()(4, 4, 0) == 0);
+}
