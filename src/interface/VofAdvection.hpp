@@ -94,8 +94,9 @@ class VofAdvection {
     std::vector<FArray<D>> planes;  ///< per reconstructed phase
     std::vector<int> comp;          ///< the fraction component of each
   };
-  /// The planes of every local box (exchanges ghosts: collective).
-  std::vector<Planes> planesOfLevel(LevelData<D>& frac) const;
+  /// The planes of every local box, on its valid cells grown by `grow` (≤ 1: the ghosts
+  /// ELVIRA can reach; exchanges ghosts: collective).
+  std::vector<Planes> planesOfLevel(LevelData<D>& frac, int grow = 0) const;
 
   const VofOptions& options() const { return opt_; }
 

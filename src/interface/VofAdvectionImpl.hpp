@@ -99,11 +99,12 @@ void VofAdvection<D>::reconstructBox(const LevelData<D>& frac, int l, const Box<
 }
 
 template <int D>
-std::vector<typename VofAdvection<D>::Planes> VofAdvection<D>::planesOfLevel(LevelData<D>& frac) const {
+std::vector<typename VofAdvection<D>::Planes> VofAdvection<D>::planesOfLevel(LevelData<D>& frac, int grow) const {
+  CESF_REQUIRE(grow >= 0 && grow <= 1, "VofAdvection::planesOfLevel: grow must be 0 or 1");
   frac.exchange();
   bc_.fill(frac);
   std::vector<Planes> out(static_cast<std::size_t>(frac.numLocal()));
-  for (int l = 0; l < frac.numLocal(); ++l) reconstructBox(frac, l, frac.validBox(l), out[l]);
+  for (int l = 0; l < frac.numLocal(); ++l) reconstructBox(frac, l, cesf::grow(frac.validBox(l), grow), out[l]);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file solid_test_helpers.hpp
-/// \brief Copper states and the oracle's material description for the solid-phase tests.
+/// \brief Copper states and the oracle's material descriptions (copper, an inert gas) for the
+/// solid-phase and coupling tests.
 
 #include "PointState.hpp"
 #include "Riemann.hpp"
@@ -15,6 +16,18 @@ inline reference::MaterialSpec copperSpec() {
   m.kind = reference::MaterialSpec::Kind::Solid;
   m.name = "copper";
   m.solid = materials::copperSolid();
+  return m;
+}
+
+/// The PBX-like gas of Table I made inert (Q̇₀ = 0), with polytropic index gamma, as a
+/// material of the exact oracle.
+inline reference::MaterialSpec inertGasSpec(Real gamma = 2.85) {
+  reference::MaterialSpec m;
+  m.kind = reference::MaterialSpec::Kind::Gas;
+  m.name = "inert gas";
+  m.gas = materials::pbx9404LikeGas();
+  m.gas.Qdot0 = 0;
+  m.gas.gamma = gamma;
   return m;
 }
 

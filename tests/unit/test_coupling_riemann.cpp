@@ -30,15 +30,7 @@ using testing::copperSpec;
 
 constexpr Real kEps = std::numeric_limits<Real>::epsilon();
 
-ref::MaterialSpec gasSpec(Real gamma) {
-  ref::MaterialSpec m;
-  m.kind = ref::MaterialSpec::Kind::Gas;
-  m.name = "gas";
-  m.gas = materials::pbx9404LikeGas();
-  m.gas.Qdot0 = 0;  // inert
-  m.gas.gamma = gamma;
-  return m;
-}
+ref::MaterialSpec gasSpec(Real gamma) { return testing::inertGasSpec(gamma); }
 
 ref::PointState gasAt(const ref::MaterialSpec& m, Real rho, Real u, Real p) {
   return ref::gasState(m.gas, rho, Vec3(u, 0, 0), p);

@@ -1,0 +1,150 @@
+#pragma once
+/// \file CoupledLevel.hpp
+/// \brief One level of a coupled problem (§2): two phases on one layout — each a fluid, a
+/// solid or vacuum — with their volume fractions, and the coupled step that joins the
+/// pieces of src/coupling/ in the order of §2 and design.md's "one time step".
+///
+/// References: G. H. Miller, P. Colella, J. Comput. Phys. 183 (2002) 26-82, §2 (steps
+/// 1–4), §3, §4.1, §5.3, §6.2.
+///
+/// The step (`advance`), per box where not said otherwise:
+///  1. ghosts of every phase's U and of the fractions;
+///  2. the classes of each material phase and its extended states (§4.1), their ghosts;
+///  3. the tⁿ planes (ELVIRA) and, in every two-phase cell, the interface Riemann problem
+///     along the plane's normal (§5.3): the interface velocity (eq. 153) and each
+///     material side's F^B (eq. 151), with the normal out of its phase. Also in the
+///     one-phase cells whose face is the interface (a face neighbour holds only the other
+///     phase: an interface resting on a face, as at the start of the paper's problems),
+///     with the face normal and the other phase's extended state; without it such a
+///     cell would get A^B ≠ 0 as soon as the interface leaves the face, and no F^B;
+///  4. the interface velocity field (eqs. 152–153, extended into vacuum), averaged to the
+///     faces (eq. 28); the fractions advanced (eqs. 24–27) and the tⁿ⁺¹ planes;
+///  5. each phase's space–time apertures and A^B (eqs. 42–47), F^B estimated where A^B ≠ 0
+///     but no interface was solved (§6.2.2);
+///  6. each material phase's face fluxes by its own CTU solver on its present and
+///     extended cells, first order next to extended data (§4.2);
+///  7. the cut-cell update, the redistribution (eqs. 11–17) and the phase's sources
+///     (eq. 63; the solid's plastic return and constraints, §6.2.3); cells the phase has
+///     left hold its absent state.
+/// The step of §5.4: the largest rate of each material phase over the cells it occupies
+/// (no allowance for fractional occupancy), and the VOF's stable step near interfaces.
+///
+/// Scope of this stage: two phases (three-phase cells come with the multi-dimensional
+/// coupling); the Riemann problems use the cells' tⁿ states (the paper adds half a step of
+/// sources; for the inert gas and the elastic solid in these problems that is zero).
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coupling/Extension.hpp"
+#include "coupling/riemann/InterfaceRiemann.hpp"
+#include "grid/BoxLayout.hpp"
+#include "grid/LevelData.hpp"
+#include "grid/PhysBC.hpp"
+#include "hydro/UnsplitGodunov.hpp"
+#include "interface/VofAdvection.hpp"
+
+namespace cesf::coupling {
+
+/// What the coupled step needs of a material phase (a fluid or a solid), over the level.
+template <int D>
+class MaterialPhase {
+ public:
+  virtual ~MaterialPhase() = default;
+  virtual SideKind kind() const = 0;
+  virtual int nComp() const = 0;
+  /// The conserved state (kGhost ghosts).
+  virtual LevelData<D>& U() = 0;
+  virtual const LevelData<D>& U() const = 0;
+  virtual int ghost() const = 0;
+  virtual const ExtensionSpec& extension() const = 0;
+  /// Exchange and physical-boundary ghosts of U (and of carried fields).
+  virtual void fillGhosts() = 0;
+  /// After extension on box l (the solid: §6.2.4 rescaling).
+  virtual void afterExtension(int l, const Box<D>& cells, ConstView cls) = 0;
+  /// The material velocity of a cell.
+  virtual materials::Vec3 velocity(int l, int i, int j, int k) const = 0;
+  /// The side of an interface problem of a cell's state, in the frame R of normal n.
+  virtual InterfaceSide side(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& n) const = 0;
+  /// F^B (eq. 151) of the cell's phase with outward normal nOut (grid frame): the
+  /// interface traction σ* nOut, the side's starred velocity v (grid), its amplitudes c
+  /// (solid) in the frame R, whose normal is ±nOut.
+  virtual void boundaryFlux(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& nOut,
+                            const materials::Vec3& tOut, const materials::Vec3& v, const materials::Vec3& c,
+                            Real* F) const = 0;
+  /// The CTU fluxes of box l (eqs. 54–58) with the masks.
+  virtual void computeFluxes(int l, const hydro::CellMasks& masks, Real dt, hydro::BoxFluxes<D>& F) = 0;
+  /// The sources after the update (eq. 63, the solid's §6.2.3) on box l.
+  virtual void sources(int l, ConstView U0, View U1, Real dt) = 0;
+  /// The signal rate max_d (|v_d| + c)/Δx_d of one cell.
+  virtual Real maxRate(int l, int i, int j, int k) const = 0;
+  /// U of the absent state.
+  virtual void absentConserved(Real* U) const = 0;
+  /// The tracing's reach (1 PLM, 2 PPM) for the first-order mask.
+  virtual int reach() const = 0;
+};
+
+/// One of the two phases of a coupled level: a material (fluid or solid) or vacuum.
+template <int D>
+struct CoupledPhase {
+  std::string name;
+  std::unique_ptr<MaterialPhase<D>> material;  ///< null for vacuum
+};
+
+/// What one coupled step did (over the level).
+struct CoupledStepReport {
+  long interfaceCells = 0;     ///< two-phase cells with a Riemann problem
+  long separatedCells = 0;     ///< of those, sides that came apart
+  long unresolvedFB = 0;       ///< cells with A^B ≠ 0 and no F^B to estimate from
+  std::array<std::vector<Real>, 2> unplaced;  ///< per phase, deficits with no receiver
+  interface::VofStepStats vof;
+};
+
+/// Two phases on one layout and their coupled step (see the file comment).
+template <int D>
+class CoupledLevel {
+ public:
+  /// `phases` (two, at least one material) on `layout`; `kinds` the physical boundary
+  /// kinds (for the fractions and the velocity fields); `contact` for two solids.
+  CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhase<D>, 2> phases,
+               const std::array<std::array<BCKind, 2>, D>& kinds, interface::VofOptions vof = {},
+               SolidContact contact = SolidContact::Stick);
+
+  /// Λ of the two phases (components 0, 1).
+  LevelData<D>& fractions() { return frac_; }
+  const LevelData<D>& fractions() const { return frac_; }
+  /// Phase a's material (null for vacuum).
+  MaterialPhase<D>* material(int a) { return phases_[a].material.get(); }
+  const std::string& name(int a) const { return phases_[a].name; }
+
+  /// The step of §5.4 at Courant number `cfl`.
+  Real stableDt(Real cfl);
+  /// One coupled step.
+  CoupledStepReport advance(Real dt);
+  /// Σ Λ V U of phase a over the level (deterministic order), per component.
+  std::vector<Real> totals(int a) const;
+  /// Σ over the steps of the fluxes of phase a out of the domain through its boundary
+  /// faces (Σ A F, outward positive), per component.
+  const std::vector<Real>& boundaryOutflow(int a) const { return outflow_[a]; }
+
+ private:
+  void extendPhases();
+  void solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes);
+
+  const BoxLayout<D>& layout_;
+  std::array<CoupledPhase<D>, 2> phases_;
+  PhysBC<D> scalarBC_, vectorBC_, oneBC_;
+  interface::VofAdvection<D> vof_;
+  SolidContact contact_;
+  LevelData<D> frac_;
+  std::array<LevelData<D>, 2> cls_;      ///< extension classes per phase
+  LevelData<D> vInterface_;              ///< eq. 153 where solved (3 components)
+  LevelData<D> hasStar_;                 ///< 1 where an interface problem was solved
+  std::array<LevelData<D>, 2> fB_;       ///< F^B per material phase where solved
+  std::array<std::vector<Real>, 2> outflow_;
+  long separated_ = 0, interfaces_ = 0;
+};
+
+}  // namespace cesf::coupling

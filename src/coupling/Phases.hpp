@@ -1,0 +1,152 @@
+#pragma once
+/// \file Phases.hpp
+/// \brief The material phases of a coupled level: a fluid (fluid::FluidPhysics) or a
+/// solid (solid::SolidPhysics) on the level's layout, with its own state, boundary
+/// parities and CTU driver (hydro::UnsplitGodunov), behind MaterialPhase<D>.
+///
+/// What is phase-specific: the side of an interface problem (a fluid's face state; a
+/// solid's density, velocity, traction and acoustic decomposition for the normal, in the
+/// frame of eq. 125), the boundary flux F^B (eq. 151: fluid or solid layout; the solid's
+/// starred g from eq. 140), the extension's vector groups, and the §6.2.4 rescaling of an
+/// extended solid.
+
+#include <memory>
+#include <type_traits>
+
+#include "coupling/BoundaryFlux.hpp"
+#include "coupling/CoupledLevel.hpp"
+#include "coupling/Extension.hpp"
+#include "coupling/InterfaceFrame.hpp"
+#include "fluid/FluidPhysics.hpp"
+#include "fluid/FluidPhysicsImpl.hpp"
+#include "hydro/LevelIntegratorImpl.hpp"
+#include "solid/SolidPhysics.hpp"
+#include "solid/SolidPhysicsImpl.hpp"
+
+namespace cesf::coupling {
+
+/// A material phase of Physics (FluidPhysics or SolidPhysics) on a layout.
+template <int D, class Physics>
+class PhysicsPhase final : public MaterialPhase<D> {
+  static constexpr bool kSolid = std::is_same_v<Physics, solid::SolidPhysics>;
+  static constexpr int NC = Physics::kNumCons, NP = Physics::kNumPrim, NA = Physics::kNumAux;
+
+ public:
+  PhysicsPhase(const BoxLayout<D>& layout, std::shared_ptr<const Physics> phys,
+               const std::array<std::array<BCKind, 2>, D>& kinds)
+      : phys_(std::move(phys)),
+        bc_(kinds, Physics::parities()),
+        carriedBC_(hydro::detail::carriedBC<D, Physics>(bc_)),
+        U_(layout, NC, Physics::kGhost),
+        driver_(*phys_),
+        spec_(kSolid ? solidExtensionSpec() : fluidExtensionSpec()) {
+    if constexpr (Physics::kNumCarried > 0) carried_ = std::make_unique<LevelData<D>>(layout, Physics::kNumCarried, Physics::kGhost);
+  }
+
+  const Physics& physics() const { return *phys_; }
+  SideKind kind() const override { return kSolid ? SideKind::Solid : SideKind::Fluid; }
+  int nComp() const override { return NC; }
+  LevelData<D>& U() override { return U_; }
+  const LevelData<D>& U() const override { return U_; }
+  int ghost() const override { return Physics::kGhost; }
+  const ExtensionSpec& extension() const override { return spec_; }
+  int reach() const override { return 2; }
+
+  void fillGhosts() override {
+    U_.exchange();
+    bc_.fill(U_);
+    if (carried_) {
+      carried_->exchange();
+      carriedBC_.fill(*carried_);
+    }
+  }
+
+  void afterExtension(int l, const Box<D>& cells, ConstView cls) override {
+    if constexpr (kSolid) rescaleExtendedSolid<D>(grow(cells, 1), cls, U_[l].view(), phys_->model().referenceDensity());
+  }
+
+  materials::Vec3 velocity(int l, int i, int j, int k) const override {
+    const ConstView u = U_[l].view();
+    const Real r = u(i, j, k, 0);
+    return materials::Vec3(u(i, j, k, 1), u(i, j, k, 2), u(i, j, k, 3)) / r;
+  }
+
+  InterfaceSide side(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& n) const override {
+    if constexpr (kSolid) {
+      bool ok;
+      const materials::SolidState s = solid::detail::stateOf(U_[l].view(), i, j, k, ok);
+      if (!ok) throw RunError("coupled step: an inadmissible solid state in an interface cell");
+      const Mat3 sigma = phys_->model().stress(s);
+      const materials::AcousticModes m = phys_->model().acousticModes(s, n);
+      solid::AcousticSide a;
+      a.rho = s.rho;
+      a.v = R * s.v;
+      a.t = R * (sigma * n);
+      a.lam = m.speeds;
+      a.X = R * m.vectors;
+      return solidSide(a);
+    } else {
+      const Box<D> one(IntVect<D>::fromIJK(i, j, k), IntVect<D>::fromIJK(i, j, k));
+      FArray<D> q(one, NP), a(one, NA);
+      phys_->template primitives<D>(one, U_[l].view(), q.view(), a.view());
+      const ConstView qv = q.view(), av = a.view();
+      const materials::Vec3 v = R * materials::Vec3(qv(i, j, k, fluid::QU), qv(i, j, k, fluid::QV), qv(i, j, k, fluid::QW));
+      fluid::FaceState f;
+      f.rho = qv(i, j, k, fluid::QRHO);
+      f.un = v(0);
+      f.ut1 = v(1);
+      f.ut2 = v(2);
+      f.rhoe = qv(i, j, k, fluid::QREINT);
+      f.p = qv(i, j, k, fluid::QPRES);
+      f.Q = qv(i, j, k, fluid::QQ);
+      f.ks = av(i, j, k, fluid::AKS);
+      return fluidSide(f);
+    }
+  }
+
+  void boundaryFlux(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& nOut,
+                    const materials::Vec3& tOut, const materials::Vec3& v, const materials::Vec3& c,
+                    Real* F) const override {
+    if constexpr (kSolid) {
+      // The starred g of eq. (140) in the frame, back to the grid (eq. 149).
+      bool ok;
+      const materials::SolidState s = solid::detail::stateOf(U_[l].view(), i, j, k, ok);
+      const materials::Vec3 n = R.row(0).transpose();
+      const materials::AcousticModes m = phys_->model().acousticModes(s, n);
+      const Mat3 gStar = tensorFromFrame(R, starredG(toFrame(R, s.g), R * m.vectors, c));
+      solidBoundaryFlux(nOut, tOut, v, gStar, F);
+    } else {
+      fluidBoundaryFlux(nOut, -nOut.dot(tOut), v, F);
+    }
+  }
+
+  void computeFluxes(int l, const hydro::CellMasks& masks, Real dt, hydro::BoxFluxes<D>& F) override {
+    driver_.computeFluxes(U_.validBox(l), U_[l].view(), U_.domain().dx(), dt, F, masks,
+                          carried_ ? ConstView((*carried_)[l].view()) : ConstView());
+  }
+
+  void sources(int l, ConstView U0, View U1, Real dt) override {
+    phys_->template sources<D>(U_.validBox(l), U0, U1, dt, carried_ ? (*carried_)[l].view() : View());
+  }
+
+  Real maxRate(int l, int i, int j, int k) const override {
+    const Box<D> one(IntVect<D>::fromIJK(i, j, k), IntVect<D>::fromIJK(i, j, k));
+    return phys_->template maxRate<D>(one, U_[l].view(), U_.domain().dx());
+  }
+
+  void absentConserved(Real* U) const override {
+    Real q[NP], a[NA];
+    phys_->absentState(q, a);
+    phys_->primToCons(q, U);
+  }
+
+ private:
+  std::shared_ptr<const Physics> phys_;
+  PhysBC<D> bc_, carriedBC_;
+  LevelData<D> U_;
+  std::unique_ptr<LevelData<D>> carried_;
+  hydro::UnsplitGodunov<D, Physics> driver_;
+  ExtensionSpec spec_;
+};
+
+}  // namespace cesf::coupling

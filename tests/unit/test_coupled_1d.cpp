@@ -1,0 +1,222 @@
+// The coupled step in 1D (src/coupling/CoupledLevel.hpp): copper released against vacuum
+// and copper striking an inert gas, against the exact oracle (reference/), with each
+// phase's mass and the total momentum and energy conserved to round-off.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+
+#include "GasCurve.hpp"
+#include "PointState.hpp"
+#include "Riemann.hpp"
+#include "coupling/CoupledLevel.hpp"
+#include "coupling/Phases.hpp"
+#include "materials/Presets.hpp"
+#include "materials/IdealGas.hpp"
+#include "solid_test_helpers.hpp"
+
+using namespace cesf;
+using namespace cesf::coupling;
+namespace ref = cesf::reference;
+
+namespace {
+
+using SolidPhase = PhysicsPhase<1, solid::SolidPhysics>;
+using GasPhase = PhysicsPhase<1, fluid::FluidPhysics>;
+
+using testing::inertGasSpec;
+
+/// A 1D coupled problem on [0, 1] mm: phase 0 (copper) left of x0, phase 1 (vacuum or
+/// the inert gas) right of it, outflow ends.
+struct Problem {
+  int n;
+  ProblemDomain<1> domain;
+  BoxLayout<1> layout;
+  std::unique_ptr<CoupledLevel<1>> level;
+  SolidPhase* copper = nullptr;
+  GasPhase* gas = nullptr;
+  ref::PointState left, right;
+  bool vacuum;
+  Real x0;
+  bool mirrored;  ///< copper on the right of 1 − x0, the states mirrored (x → 1 − x)
+
+  Problem(int n_, int maxBox, bool vac, const ref::PointState& l, const ref::PointState& r, Real x0_,
+          bool mirror = false)
+      : n(n_), domain(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {1.0 / n}),
+        layout(domain, maxBox, 1), left(mirror ? ref::mirror(l) : l), right(mirror ? ref::mirror(r) : r), vacuum(vac),
+        x0(x0_), mirrored(mirror) {
+    const std::array<std::array<BCKind, 2>, 1> kinds{{{BCKind::Outflow, BCKind::Outflow}}};
+    auto sp = std::make_shared<const solid::SolidPhysics>(
+        std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid()), solid::SolidOptions{});
+    auto cu = std::make_unique<SolidPhase>(layout, sp, kinds);
+    copper = cu.get();
+    std::array<CoupledPhase<1>, 2> phases;
+    phases[0] = {"copper", std::move(cu)};
+    if (!vacuum) {
+      materials::GasParams gp = materials::pbx9404LikeGas();
+      gp.Qdot0 = 0;
+      auto fp = std::make_shared<const fluid::FluidPhysics>(std::make_shared<materials::ReactingIdealGas>(gp),
+                                                            fluid::FluidOptions{});
+      auto g = std::make_unique<GasPhase>(layout, fp, kinds);
+      gas = g.get();
+      phases[1] = {"gas", std::move(g)};
+    } else {
+      phases[1] = {"vacuum", nullptr};
+    }
+    level = std::make_unique<CoupledLevel<1>>(layout, std::move(phases), kinds);
+    fill();
+  }
+
+  void fill() {
+    const auto gp = materials::pbx9404LikeGas();
+    Real ucu[solid::kNumCons], ugas[fluid::kNumCons], absentCu[solid::kNumCons], absentGas[fluid::kNumCons];
+    solid::storeConserved(materials::toConserved(ref::toSolidState(left)), ucu);
+    copper->absentConserved(absentCu);
+    if (gas) {
+      const Real q[fluid::kNumPrim] = {right.rho, right.v(0), 0, 0, right.rho * right.e, right.pressure(), 0};
+      gas->physics().primToCons(q, ugas);
+      gas->absentConserved(absentGas);
+    }
+    for (int l = 0; l < level->fractions().numLocal(); ++l) {
+      const View L = level->fractions()[l].view(), C = copper->U()[l].view();
+      forEachCell(level->fractions().validBox(l), [&](int i, int, int) {
+        const Real a = mirrored ? std::clamp(i + 1 - (1 - x0) * n, 0.0, 1.0)
+                                : std::clamp(x0 * n - i, 0.0, 1.0);  // copper fraction of cell i
+        L(i, 0, 0, 0) = a;
+        L(i, 0, 0, 1) = 1 - a;
+        for (int c = 0; c < solid::kNumCons; ++c) C(i, 0, 0, c) = a > 0 ? ucu[c] : absentCu[c];
+        if (gas) {
+          const View G = gas->U()[l].view();
+          for (int c = 0; c < fluid::kNumCons; ++c) G(i, 0, 0, c) = a < 1 ? ugas[c] : absentGas[c];
+        }
+      });
+    }
+  }
+
+  /// Runs to t at CFL 0.5; returns the number of steps.
+  int run(Real t) {
+    Real time = 0;
+    int steps = 0;
+    while (time < t * (1 - 1e-12)) {
+      const Real dt = std::min(level->stableDt(0.5), t - time);
+      const CoupledStepReport r = level->advance(dt);
+      REQUIRE(r.unresolvedFB == 0);
+      for (int a = 0; a < 2; ++a)
+        for (Real u : r.unplaced[a]) REQUIRE(u == 0);
+      time += dt;
+      ++steps;
+    }
+    return steps;
+  }
+
+  /// The copper's velocity in every cell (0 where it is absent).
+  std::vector<Real> copperVelocity() const {
+    std::vector<Real> v(n, 0.0);
+    for (int l = 0; l < level->fractions().numLocal(); ++l) {
+      const ConstView L = level->fractions()[l].constView(), C = copper->U()[l].constView();
+      forEachCell(level->fractions().validBox(l), [&](int i, int, int) {
+        if (L(i, 0, 0, 0) > 0) v[i] = C(i, 0, 0, solid::UMX) / C(i, 0, 0, solid::URHO);
+      });
+    }
+    return v;
+  }
+
+  /// L1 error of the copper's velocity over the cells it occupies (weighted by Λ), against
+  /// the oracle's point values at the cell centres.
+  Real copperVelocityError(const ref::RiemannSolution& exact, Real t) const {
+    Real e = 0;
+    for (int l = 0; l < level->fractions().numLocal(); ++l) {
+      const ConstView L = level->fractions()[l].constView(), C = copper->U()[l].constView();
+      forEachCell(level->fractions().validBox(l), [&](int i, int, int) {
+        const Real a = L(i, 0, 0, 0);
+        if (!(a > 0)) return;
+        const Real x = (i + 0.5) / n;
+        const ref::PointState s = exact.at(std::min(x, exact.interfaceVelocity() * t + x0 - 1e-9), t);
+        e += a * std::fabs(C(i, 0, 0, solid::UMX) / C(i, 0, 0, solid::URHO) - s.u()) / n;
+      });
+    }
+    return e;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("coupled 1D: copper against vacuum conserves and converges to the exact release", "[coupling][coupled]") {
+  // Compressed copper (g = 1.002 I, at rest) released at x0 = 0.8 mm into vacuum, t = 0.05 µs:
+  // the release wave travels 0.24 mm into the copper and the free surface moves out by
+  // u* t ≈ 0.03 µm.
+  const ref::PointState cu = testing::copperAt(1.002, Vec3::Zero());
+  const ref::RiemannSolution exact = ref::solveRiemann(testing::copperSpec(), cu, ref::MaterialSpec{}, ref::PointState{}, 0.8);
+  const Real t = 0.05;
+  Real err[2];
+  for (int k = 0; k < 2; ++k) {
+    Problem p(100 << k, 32, true, cu, ref::PointState{}, 0.8);
+    const std::vector<Real> before = p.level->totals(0);
+    p.run(t);
+    const std::vector<Real> after = p.level->totals(0), out = p.level->boundaryOutflow(0);
+    // Mass, momentum and energy of the copper: F^B of a free surface carries none (eq. 127)
+    // and the cut-cell update with redistribution is conservative, so the totals change
+    // only by what crossed the ends (the compressed copper's pressure P t at x = 0):
+    // round-off of the sums (n cells, a few hundred steps).
+    for (int c : {solid::URHO, solid::UMX, solid::UENER}) {
+      const Real scale = std::fabs(before[solid::URHO]) + std::fabs(before[c]) + std::fabs(out[c]);
+      INFO("component " << c << ": " << before[c] << " -> " << after[c] << ", out " << out[c]);
+      CHECK(std::fabs(after[c] + out[c] - before[c]) <= 1e-12 * scale);
+    }
+    err[k] = p.copperVelocityError(exact, t);
+    INFO("n " << p.n << ": L1(v) " << err[k] << ", free surface " << exact.interfaceVelocity());
+    // A few per cent of the free-surface velocity over the 0.24 mm the release covers.
+    CHECK(err[k] < 0.05 * std::fabs(exact.interfaceVelocity()) * 0.24);
+  }
+  CHECK(err[1] < err[0]);
+}
+
+TEST_CASE("coupled 1D: copper striking an inert gas conserves the totals and follows the exact solution",
+          "[coupling][coupled]") {
+  // Copper at 0.2 km/s into the inert PBX-like gas at 0.1 GPa, interface at 0.5 mm, t = 0.05 µs.
+  const ref::MaterialSpec g = inertGasSpec();
+  const ref::PointState cu = testing::copperAt(1.0, Vec3(0.2, 0, 0));
+  const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
+  const ref::RiemannSolution exact = ref::solveRiemann(testing::copperSpec(), cu, g, gs, 0.5);
+  const Real t = 0.05;
+  Real err[2];
+  for (int k = 0; k < 2; ++k) {
+    Problem p(100 << k, 32, false, cu, gs, 0.5);
+    const std::vector<Real> c0 = p.level->totals(0), g0 = p.level->totals(1);
+    p.run(t);
+    const std::vector<Real> c1 = p.level->totals(0), g1 = p.level->totals(1);
+    const std::vector<Real> co = p.level->boundaryOutflow(0), go = p.level->boundaryOutflow(1);
+    // Each phase's mass; the sum of both phases' momentum and energy (F^B of the two sides
+    // are equal and opposite, with equal A^B); all after what crossed the ends (the copper
+    // enters at x = 0 at 0.2 km/s, the gas pressure pushes at x = 1).
+    CHECK(std::fabs(c1[solid::URHO] + co[solid::URHO] - c0[solid::URHO]) <= 1e-12 * c0[solid::URHO]);
+    CHECK(std::fabs(g1[fluid::URHO] + go[fluid::URHO] - g0[fluid::URHO]) <= 1e-12 * g0[fluid::URHO]);
+    const Real mom0 = c0[solid::UMX] + g0[fluid::UMX], mom1 = c1[solid::UMX] + g1[fluid::UMX] + co[solid::UMX] + go[fluid::UMX];
+    const Real en0 = c0[solid::UENER] + g0[fluid::UENER], en1 = c1[solid::UENER] + g1[fluid::UENER] + co[solid::UENER] + go[fluid::UENER];
+    INFO("momentum " << mom0 << " -> " << mom1 << ", energy " << en0 << " -> " << en1);
+    CHECK(std::fabs(mom1 - mom0) <= 1e-12 * std::fabs(mom0));
+    CHECK(std::fabs(en1 - en0) <= 1e-12 * std::fabs(en0));
+    err[k] = p.copperVelocityError(exact, t);
+    INFO("n " << p.n << ": L1(v) of the copper " << err[k] << ", u* " << exact.interfaceVelocity());
+    CHECK(err[k] < 0.05 * 0.2 * 0.5);
+  }
+  CHECK(err[1] < err[0]);
+}
+
+TEST_CASE("coupled 1D: the solid-fluid problem mirrored gives the mirrored result", "[coupling][coupled]") {
+  // Copper on the right moving left into the gas on the left: every cell's copper velocity
+  // is minus that of the mirror cell of the original run. Not bitwise (the frames of
+  // eq. 123 for ±x and the order of the flux sums differ), but to round-off: a few ε of
+  // the speed per step over the ~100 steps (measured 2e-15 km/s), bounded by 5e-13 of it.
+  const ref::MaterialSpec g = inertGasSpec();
+  const ref::PointState cu = testing::copperAt(1.0, Vec3(0.2, 0, 0));
+  const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
+  Problem a(100, 32, false, cu, gs, 0.5), b(100, 32, false, cu, gs, 0.5, true);
+  a.run(0.03);
+  b.run(0.03);
+  const std::vector<Real> va = a.copperVelocity(), vb = b.copperVelocity();
+  Real worst = 0;
+  for (int i = 0; i < 100; ++i) worst = std::max(worst, std::fabs(va[i] + vb[99 - i]));
+  INFO("largest mirror difference " << worst);
+  CHECK(worst <= 5e-13 * 0.2);
+}
