@@ -1,5 +1,6 @@
 #include "app/ModuleSchemas.hpp"
 
+#include "coupling/CoupledDeck.hpp"
 #include "fluid/FluidDeck.hpp"
 #include "interface/VofDeck.hpp"
 #include "io/Schema.hpp"
@@ -17,6 +18,7 @@ void registerModuleSchemas() {
     fluid::registerFluidKeys(s);
     solid::registerSolidKeys(s);
     interface::registerVofKeys(s);
+    coupling::registerCoupledKeys(s);
     return true;
   }();
   (void)done;

@@ -147,8 +147,15 @@ bool OutputSchedule::plotDue(long step, double t) {
 RunSummary runDeck(const io::Deck& deck, const RunOptions& opts) {
   const std::string physics = deck.getString("run.physics");
   if (physics == "riemann")
-    throw InputError("run.physics = \"riemann\": this build of cesf run has no multi-material integrator "
-                     "yet; evaluate the exact solution of the deck with cesf-exact");
+    throw InputError("run.physics = \"riemann\" poses the problem for cesf-exact (its exact solution); to run it, "
+                     "set run.physics = \"coupled\" (the two sides as phases of one grid)");
+  if (physics == "coupled") {
+    switch (deck.dim()) {
+      case 1: return runCoupled<1>(deck, opts);
+      case 2: return runCoupled<2>(deck, opts);
+      case 3: return runCoupled<3>(deck, opts);
+    }
+  }
   if (physics == "fluid") {
     switch (deck.dim()) {
       case 1: return runFluid<1>(deck, opts);

@@ -67,6 +67,11 @@ RunSummary runFluid(const io::Deck& deck, const RunOptions& opts);
 template <int D>
 RunSummary runSolid(const io::Deck& deck, const RunOptions& opts);
 
+/// The coupled run of two phases (run.physics = "coupled", §2) for dimension D
+/// (explicitly instantiated for 1, 2, 3).
+template <int D>
+RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts);
+
 /// The volume-of-fluid run (phases carried by a prescribed velocity, §3.2) for
 /// dimension D (explicitly instantiated for 1, 2, 3).
 template <int D>

@@ -1,0 +1,243 @@
+#pragma once
+/// \file RunCoupledImpl.hpp
+/// \brief The coupled run (run.physics = "coupled"): the [riemann] problem's two sides
+/// as two phases (fluid, solid or vacuum) of one level, the coupled step of §2
+/// (coupling/CoupledLevel.hpp), plotfiles with the fractions, each phase's fields and the
+/// mixture's, and a per-phase ledger in summary.json.
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/Run.hpp"
+#include "app/RunSetup.hpp"
+#include "app/TimeLoop.hpp"
+#include "coupling/CoupledLevel.hpp"
+#include "coupling/Phases.hpp"
+#include "fluid/FluidIntegrator.hpp"
+#include "materials/FluidState.hpp"
+#include "materials/MaterialsSchema.hpp"
+#include "parallel/Mpi.hpp"
+#include "setup/RiemannDeck.hpp"
+#include "solid/SolidDiagnostics.hpp"
+#include "solid/SolidInit.hpp"
+
+namespace cesf::app {
+
+namespace detail {
+
+/// The [[material]] named `name` of a validated deck.
+inline materials::MaterialDef coupledMaterial(const io::Deck& deck, const std::string& name) {
+  for (auto& m : materials::buildMaterials(deck.resolved()))
+    if (m.name == name) return m;
+  throw InputError(fmt::format("[riemann] names the material \"{}\", which no [[material]] declares", name));
+}
+
+/// One side of the [riemann] problem as a phase of the level, and its conserved state.
+template <int D>
+coupling::CoupledPhase<D> coupledPhase(const io::Deck& deck, const setup::RiemannSide& side, const BoxLayout<D>& layout,
+                                       const std::array<std::array<BCKind, 2>, D>& kinds, std::vector<Real>& U) {
+  coupling::CoupledPhase<D> p;
+  p.name = side.material;
+  if (side.isVacuum()) return p;
+  const materials::MaterialDef m = coupledMaterial(deck, side.material);
+  if (m.solid) {
+    auto model = std::dynamic_pointer_cast<const materials::ElasticPlasticSolid>(m.solid);
+    if (!model) throw InputError(fmt::format("material \"{}\" is not an elastic-plastic solid", m.name));
+    auto phys = std::make_shared<const solid::SolidPhysics>(model, solid::SolidOptions{});
+    U.resize(solid::kNumCons);
+    solid::storeConserved(materials::toConserved(solid::sideState(*model, side)), U.data());
+    p.material = std::make_unique<coupling::PhysicsPhase<D, solid::SolidPhysics>>(layout, phys, kinds);
+  } else {
+    auto phys = std::make_shared<const fluid::FluidPhysics>(m.fluid, fluid::FluidOptions{});
+    materials::FluidPrimitive w;
+    w.rho = *side.rho;
+    w.v = side.v;
+    w.p = side.p ? *side.p : m.fluid->pressure(*side.rho, *side.e);
+    w.Q = side.Q;
+    const materials::FluidConserved c = materials::toConserved(*m.fluid, w);
+    U = {c.rho, c.mom(0), c.mom(1), c.mom(2), c.rhoE, c.rhoQ};
+    p.material = std::make_unique<coupling::PhysicsPhase<D, fluid::FluidPhysics>>(layout, phys, kinds);
+  }
+  return p;
+}
+
+}  // namespace detail
+
+template <int D>
+RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
+  // Step 1. Geometry, boundaries, the [riemann] sides as the two phases.
+  const PhysBC<D> bc = makePhysBC<D>(deck, std::vector<Parity>(1, Parity::scalar()));
+  const ProblemDomain<D> domain = makeDomain<D>(deck, bc);
+  std::array<std::array<BCKind, 2>, D> kinds;
+  for (int d = 0; d < D; ++d) kinds[d] = {bc.kind(d, 0), bc.kind(d, 1)};
+  const BoxLayout<D> layout(domain, static_cast<int>(deck.getInt("grid.max_box_size")), mpi::size());
+  const setup::RiemannSetup r = setup::readRiemann(deck);
+  std::array<std::vector<Real>, 2> U0;
+  std::array<coupling::CoupledPhase<D>, 2> phases = {detail::coupledPhase<D>(deck, r.left, layout, kinds, U0[0]),
+                                                     detail::coupledPhase<D>(deck, r.right, layout, kinds, U0[1])};
+  std::array<std::string, 2> names = {phases[0].name, phases[1].name};
+  if (names[0] == names[1]) names[1] += "_right";  // one material on both sides: two phases
+  interface::VofOptions vo;
+  vo.floor = deck.getReal("coupled.vof_floor");
+  const coupling::SolidContact contact =
+      deck.getString("coupled.contact") == "slip" ? coupling::SolidContact::Slip : coupling::SolidContact::Stick;
+  coupling::CoupledLevel<D> level(layout, std::move(phases), kinds, vo, contact);
+
+  // Step 2. Initial data: the plane x = x0, exact cut fractions; each phase's state where
+  // it is, its absent state elsewhere.
+  for (int l = 0; l < level.fractions().numLocal(); ++l) {
+    const View L = level.fractions()[l].view();
+    forEachCell(level.fractions().validBox(l), [&](int i, int j, int k) {
+      const Real lo = domain.faceCoord(0, i);
+      const Real a = std::clamp((r.x0 - lo) / domain.dx(0), 0.0, 1.0);
+      L(i, j, k, 0) = a;
+      L(i, j, k, 1) = 1 - a;
+      for (int ph = 0; ph < 2; ++ph) {
+        coupling::MaterialPhase<D>* m = level.material(ph);
+        if (!m) continue;
+        std::vector<Real> absent(m->nComp());
+        m->absentConserved(absent.data());
+        const bool here = ph == 0 ? a > 0 : a < 1;
+        const View u = m->U()[l].view();
+        for (int c = 0; c < m->nComp(); ++c) u(i, j, k, c) = here ? U0[ph][c] : absent[c];
+      }
+    });
+  }
+
+  // Step 3. Plot fields: the fractions, the mixture's ρ, v, P, σ_xx (volume-weighted; v
+  // mass-weighted), and each material phase's ρ, v_x, P.
+  std::vector<std::string> plotNames = {"fraction_" + names[0], "fraction_" + names[1], "density", "velocity_x",
+                                        "velocity_y", "velocity_z", "pressure", "sigma_xx"};
+  for (int ph = 0; ph < 2; ++ph)
+    if (level.material(ph))
+      for (const char* f : {"density", "velocity_x", "pressure"}) plotNames.push_back(names[ph] + "_" + f);
+  LevelData<D> plot(layout, static_cast<int>(plotNames.size()), 0);
+  auto fillPlot = [&] {
+    for (int l = 0; l < plot.numLocal(); ++l) {
+      const View P = plot[l].view();
+      const ConstView L = level.fractions()[l].constView();
+      plot[l].setVal(0);
+      forEachCell(plot.validBox(l), [&](int i, int j, int k) {
+        P(i, j, k, 0) = L(i, j, k, 0);
+        P(i, j, k, 1) = L(i, j, k, 1);
+      });
+      int col = 8;
+      for (int ph = 0; ph < 2; ++ph) {
+        coupling::MaterialPhase<D>* m = level.material(ph);
+        if (!m) continue;
+        const ConstView u = m->U()[l].constView();
+        forEachCell(plot.validBox(l), [&](int i, int j, int k) {
+          const Real a = L(i, j, k, ph);
+          Real pressure = 0, sxx = 0;
+          const Real rho = u(i, j, k, 0);
+          const materials::Vec3 v = m->velocity(l, i, j, k);
+          if (a > 0) {
+            if (m->kind() == coupling::SideKind::Solid) {
+              auto& sp = static_cast<coupling::PhysicsPhase<D, solid::SolidPhysics>&>(*m);
+              bool ok;
+              const materials::SolidState s = solid::detail::stateOf(u, i, j, k, ok);
+              const materials::Mat3 sigma = sp.physics().model().stress(s);
+              sxx = sigma(0, 0);
+              pressure = -sigma.trace() / 3;
+            } else {
+              auto& fp = static_cast<coupling::PhysicsPhase<D, fluid::FluidPhysics>&>(*m);
+              materials::FluidConserved c;
+              c.rho = rho;
+              c.mom = materials::Vec3(u(i, j, k, 1), u(i, j, k, 2), u(i, j, k, 3));
+              c.rhoE = u(i, j, k, 4);
+              c.rhoQ = u(i, j, k, 5);
+              pressure = materials::toPrimitive(fp.physics().eos(), c).p;
+              sxx = -pressure;
+            }
+          }
+          // The mixture (cell averages over both phases) and the phase's own fields.
+          P(i, j, k, 2) += a * rho;
+          for (int c = 0; c < 3; ++c) P(i, j, k, 3 + c) += a * rho * v(c);
+          P(i, j, k, 6) += a * pressure;
+          P(i, j, k, 7) += a * sxx;
+          P(i, j, k, col) = a > 0 ? rho : 0;
+          P(i, j, k, col + 1) = a > 0 ? v(0) : 0;
+          P(i, j, k, col + 2) = a > 0 ? pressure : 0;
+        });
+        col += 3;
+      }
+      forEachCell(plot.validBox(l), [&](int i, int j, int k) {
+        const Real rho = P(i, j, k, 2);
+        for (int c = 0; c < 3; ++c) P(i, j, k, 3 + c) = rho > 0 ? P(i, j, k, 3 + c) / rho : 0;
+      });
+    }
+  };
+
+  // Step 4. Outputs, the log, the totals of both phases (their names prefixed).
+  RunSummary sum = startSummary(layout);
+  OutputSchedule out(deck, opts.outDir);
+  io::RunLog log(out.path("run.log"), opts.echoLog);
+  log.header(fmt::format("cesf coupled, dim {}, {} cells in {} boxes on {} ranks, phases {} | {} at x0 = {}", D,
+                         sum.cells, layout.size(), sum.ranks, names[0], names[1], r.x0));
+  std::vector<std::string> totalNames;
+  for (int ph = 0; ph < 2; ++ph) {
+    if (!level.material(ph)) continue;
+    const std::vector<std::string> n =
+        level.material(ph)->kind() == coupling::SideKind::Solid ? solid::conservedNames() : fluid::conservedNames();
+    for (const std::string& c : n) totalNames.push_back(names[ph] + "." + c);
+  }
+  auto totals = [&] {
+    std::vector<Real> t;
+    for (int ph = 0; ph < 2; ++ph)
+      for (Real x : level.totals(ph)) t.push_back(x);
+    return t;
+  };
+  long interfaceCells = 0, separated = 0;
+  std::vector<double> hInterface = {0.0};
+
+  // Step 5. The time loop (§5.4's step, the coupled step of §2); a deficit the
+  // redistribution could not place, or an F^B that could not be estimated, stops the run.
+  runTimeLoop(
+      deck, opts, out, log, sum, totalNames, [&] { return level.stableDt(1.0); },
+      [&](Real dt) {
+        const coupling::CoupledStepReport rep = level.advance(dt);
+        interfaceCells += rep.interfaceCells;
+        separated += rep.separatedCells;
+        hInterface.push_back(static_cast<double>(rep.interfaceCells));
+        if (rep.unresolvedFB > 0)
+          throw RunError(fmt::format("{} cells have an interface aperture A^B but no boundary flux F^B to estimate "
+                                     "from (§6.2.2)",
+                                     rep.unresolvedFB));
+        for (int ph = 0; ph < 2; ++ph)
+          for (std::size_t c = 0; c < rep.unplaced[ph].size(); ++c)
+            if (mpi::allMax(std::fabs(rep.unplaced[ph][c])) > 0)
+              throw RunError(fmt::format("phase {}: a mass deficit found no neighbour of its phase to receive it "
+                                         "(component {}): conservation would be lost",
+                                         names[ph], c));
+      },
+      [&](long step, Real t) {
+        for (int ph = 0; ph < 2; ++ph)
+          if (level.material(ph)) checkFinite(level.material(ph)->U(), std::vector<std::string>(level.material(ph)->nComp(), names[ph]), step, t);
+      },
+      [&](long step, Real t, Real dt) {
+        fillPlot();
+        writeStepOutputs(out, plot, plotNames, step, t, dt, sum);
+      },
+      totals,
+      [&] {
+        // The ledger: what each phase lost through the domain's ends (its totals' change
+        // less this is what the coupled step failed to conserve: round-off).
+        std::size_t idx = 0;
+        for (int ph = 0; ph < 2; ++ph) {
+          if (!level.material(ph)) continue;
+          const std::vector<Real>& o = level.boundaryOutflow(ph);
+          for (std::size_t c = 0; c < o.size(); ++c, ++idx)
+            sum.metrics.push_back({"ledger." + totalNames[idx] + ".outflow", o[c]});
+        }
+        sum.metrics.push_back({"coupled.interface_cell_steps", static_cast<double>(interfaceCells)});
+        sum.metrics.push_back({"coupled.separated_cell_steps", static_cast<double>(separated)});
+        sum.series.push_back({"coupled.interface_cells", hInterface});
+      });
+  return sum;
+}
+
+}  // namespace cesf::app

@@ -1,0 +1,32 @@
+#include "coupling/CoupledDeck.hpp"
+
+#include <string>
+
+#include "io/DeckSchema.hpp"
+
+namespace cesf::coupling {
+
+void registerCoupledKeys(io::Schema& s) {
+  using io::KeySpec;
+  using io::NumRange;
+  io::TableSpec& c = s.addSection("coupled", "Two phases on one grid (§2): the [riemann] problem's left material as "
+                                          "phase 0, its right one (or vacuum) as phase 1, coupled at their interface "
+                                          "(run.physics = \"coupled\").",
+                               io::Presence::Optional);
+  c.add(KeySpec::string("contact", "two solids: stick (eq. 132: all velocity and traction components continuous) "
+                                   "or slip (eq. 131: no shear traction, separation under tension)")
+            .byDefault(std::string("stick"))
+            .oneOf({"stick", "slip"}));
+  c.add(KeySpec::real("vof_floor", "epsilon of eq. (27): fractions at or below it become 0, at or above 1 - epsilon 1")
+            .byDefault(1e-7)
+            .in(NumRange::closedOpen(0, 0.5)));
+  io::addPhysicsSection(s, "coupled");
+  s.addRule({"coupled-riemann", "run.physics = \"coupled\" needs a [riemann] section (its two sides are the phases)",
+             [](io::RuleContext& ctx) {
+               if (ctx.string("run.physics").value_or("") == "coupled" && !ctx.node("riemann"))
+                 ctx.error("run.physics", "run.physics = \"coupled\" needs a [riemann] section: its left and right "
+                                          "materials are the two phases");
+             }});
+}
+
+}  // namespace cesf::coupling

@@ -1,0 +1,22 @@
+#pragma once
+/// \file CoupledDeck.hpp
+/// \brief The deck's `[coupled]` section: two phases on one grid (run.physics =
+/// "coupled"), posed by the `[riemann]` section: its left material is phase 0, its right
+/// one (or vacuum) phase 1, the interface the plane x = x0.
+///
+/// \code
+///   [coupled]
+///   contact = "stick"     # two solids: "stick" (eq. 132) or "slip" (eq. 131)
+///   vof_floor = 1e-7      # ε of eq. (27)
+/// \endcode
+/// The phases' schemes are their defaults (the fluid's PPM with the Colella–Glaz solver,
+/// the solid's characteristic PLM with its stick solver and corrections).
+
+#include "io/Schema.hpp"
+
+namespace cesf::coupling {
+
+/// Adds `[coupled]` (and run.physics = "coupled") to `s`.
+void registerCoupledKeys(io::Schema& s);
+
+}  // namespace cesf::coupling
