@@ -2,7 +2,7 @@
 BUILD    ?= build
 BUILD_DEBUG ?= build-debug
 JOBS     ?= $(shell nproc)
-DECK     ?= examples/advection-2d.toml
+DECK     ?= examples/table2-run.toml
 CMAKE_FLAGS ?=
 STAMP    := $(BUILD)/.deps-ok
 
@@ -24,9 +24,13 @@ $(BUILD)/build.ninja: $(STAMP) CMakeLists.txt
 build: $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Build, then run the default scene (a 2D scalar advection) into build/run/.
+# Build, then run the default problem into build/run/: the paper's Table II (copper at
+# 2 km/s on the reacting gas, coupled, 200 cells), with a PNG of its profiles against the
+# exact solution and the L1 errors printed. Another deck: make run DECK=path.toml.
 run: build
 	$(BUILD)/cesf run $(DECK) --out $(BUILD)/run
+	@if [ "$(DECK)" = "examples/table2-run.toml" ]; then \
+	  /usr/bin/python3 scripts/table2_report.py $(BUILD) $(BUILD)/run $(DECK); fi
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

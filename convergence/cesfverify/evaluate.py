@@ -19,6 +19,7 @@ class Result:
         self.rows = []          # per compared resolution: dict(n, cells, h, steps, wall, rate, errors)
         self.reference_note = ""
         self.orders = {}        # (field, norm) -> {"pairs": [...], "ls": p}
+        self.successive = {}    # (field, norm) -> {"diffs": [...], "pairs": [...], "ls": p}: from successive runs
         self.checks = []        # dicts: field, norm, criterion, observed, ok, reason
         self.failures = []      # run failures (text)
         self.warnings = []      # what passes but should be looked at (text)
@@ -55,9 +56,11 @@ def evaluate(problem, set_name, run_jobs, exact_jobs):
         res.reference_note = "the exact Riemann solution (cesf-exact), averaged over each cell exactly"
     else:
         res.reference_note = "analytic: the exact solution at t_end is the initial state (whole periods)"
+    finals = {}  # n -> {field: values} for the orders from successive resolutions
     for n in compared:
         job = run_jobs[n]
         pf = F.Plotfile(job.plotfile())
+        finals[n] = {f: pf.field(f) for f in problem.fields}
         weight = pf.field(problem.weight) if problem.weight else None
         errors = {}
         for f in problem.fields:
@@ -98,6 +101,7 @@ def evaluate(problem, set_name, run_jobs, exact_jobs):
     for m in problem.metrics:
         e = [abs(r["metrics"][m]) for r in res.rows]
         res.orders[("metric", m)] = {"pairs": F.pairwise_orders(h, e), "ls": F.least_squares_order(h, e)}
+    _successive_orders(res, problem, compared, finals)
     for a in problem.accept:
         if set_name not in a.sets:
             continue
@@ -125,6 +129,29 @@ def evaluate(problem, set_name, run_jobs, exact_jobs):
         if set_name in w.sets:
             _wave_checks(res, w, run_jobs[compared[-1]], exact_jobs[compared[-1]])
     return res
+
+
+def _successive_orders(res, problem, ns, finals):
+    """Orders from successive resolutions, without a reference: for consecutive runs N,
+    2N the difference d_N = ||u_N − A(u_2N)|| (A the conservative average of the 2N run
+    onto the N grid, in the N run's norm); the orders are log2(d_N / d_2N) and the least
+    squares fit of log d against log h. Needs resolutions that double; skipped otherwise
+    or with fewer than three runs. A problem's convergence rate by this measure matches
+    the error's when the error behaves as C h^p (Roache's observed order)."""
+    if len(ns) < 3 or any(b != 2 * a for a, b in zip(ns, ns[1:])):
+        return
+    h = [r["h"] for r in res.rows]
+    for f in problem.fields:
+        diffs = {norm: [] for norm in NORMS}
+        for a, b in zip(ns, ns[1:]):
+            ua, ub = finals[a][f], F.average_down(finals[b][f], 2)
+            d = F.error_norms(ua - ub)
+            for norm in NORMS:
+                diffs[norm].append(d[norm])
+        for norm in NORMS:
+            dd = diffs[norm]
+            res.successive[(f, norm)] = {"diffs": dd, "pairs": F.pairwise_orders(h[:-1], dd),
+                                         "ls": F.least_squares_order(h[:-1], dd)}
 
 
 # waves.json state keys of the plotfile fields a wave check may measure.

@@ -175,19 +175,26 @@ def table_iv(doc, results, paper_tables):
     doc.h(2, "Orders beside the paper's Table IV")
     doc.p("Miller & Colella (2002), Table IV: observed orders of convergence of the solid–fluid "
           "(Table II) and solid–vacuum (Table III) Riemann problems. Ours are least-squares fits "
-          "over this report's resolutions; a dash means the problem is not registered yet.")
+          "over this report's resolutions, measured two ways: against the exact solution, and from "
+          "successive resolutions (the differences of consecutive runs, no reference; the paper does "
+          "not say which it used). A dash means the problem is not registered or the set has fewer "
+          "than three doubling resolutions.")
     rows = []
     for key in ("solid_fluid", "solid_vacuum"):
         ours = next((r for r in results if r.problem.table_iv and r.problem.table_iv.get("key") == key), None)
         for q in TABLE_IV_FIELDS:
             pl1, plinf = paper[key][q]
-            o1 = oinf = "—"
+            o1 = oinf = s1 = sinf = "—"
             if ours is not None and q in ours.problem.table_iv and ours.rows:
                 fld = ours.problem.table_iv[q]
                 o1 = fmt(ours.orders[(fld, "L1")]["ls"], ".2f")
                 oinf = fmt(ours.orders[(fld, "Linf")]["ls"], ".2f")
-            rows.append([key.replace("_", "–"), q, f"{pl1:.2f}", o1, f"{plinf:.2f}", oinf])
-    doc.table(["problem", "field", "paper L1", "cesf L1", "paper L∞", "cesf L∞"], rows)
+                if (fld, "L1") in ours.successive:
+                    s1 = fmt(ours.successive[(fld, "L1")]["ls"], ".2f")
+                    sinf = fmt(ours.successive[(fld, "Linf")]["ls"], ".2f")
+            rows.append([key.replace("_", "–"), q, f"{pl1:.2f}", o1, s1, f"{plinf:.2f}", oinf, sinf])
+    doc.table(["problem", "field", "paper L1", "cesf L1 (exact)", "cesf L1 (successive)", "paper L∞",
+               "cesf L∞ (exact)", "cesf L∞ (successive)"], rows)
 
 
 def write(results, out_dir, set_name, header, paper_tables):

@@ -133,6 +133,42 @@ class LastPairWarning(unittest.TestCase):
         self.assertIsNotNone(evaluate.last_pair_warning([0.9, float("nan")], 0.9, 0.6, [1, 2, 4]))
 
 
+class SuccessiveOrders(unittest.TestCase):
+    def test_the_order_of_a_known_error(self):
+        # u_N = cell averages of sin(2πx) + C h^p g(x): the differences of successive runs
+        # shrink as h^p, so the orders from successive resolutions are p (to the O(h) of
+        # the next term: here none, the averaged-down sine is exact).
+        from cesfverify import evaluate
+
+        class P:
+            fields = ["f"]
+
+        def averages(n, p):
+            x = (np.arange(n) + 0.5) / n
+            h = 1.0 / n
+            base = (np.cos(2 * np.pi * (x - h / 2)) - np.cos(2 * np.pi * (x + h / 2))) / (2 * np.pi * h)
+            return base + 3.0 * h ** p * np.sign(np.sin(2 * np.pi * x)), h
+
+        for p in (1.0, 2.0):
+            ns = [50, 100, 200, 400]
+            res = evaluate.Result(P(), "full")
+            finals = {}
+            for n in ns:
+                u, h = averages(n, p)
+                finals[n] = {"f": u}
+                res.rows.append({"n": n, "h": h})
+            evaluate._successive_orders(res, P(), ns, finals)
+            o = res.successive[("f", "L1")]
+            self.assertEqual(len(o["diffs"]), 3)
+            for q in o["pairs"]:
+                self.assertAlmostEqual(q, p, places=6)
+        # Resolutions that do not double: nothing is measured.
+        res = evaluate.Result(P(), "full")
+        res.rows = [{"n": n, "h": 1.0 / n} for n in (50, 75, 100)]
+        evaluate._successive_orders(res, P(), [50, 75, 100], {n: {"f": np.zeros(n)} for n in (50, 75, 100)})
+        self.assertEqual(res.successive, {})
+
+
 class ProblemFiles(unittest.TestCase):
     def make(self, text, name="case"):
         root = os.path.join(WORK, name)
