@@ -1,6 +1,6 @@
 """make run's report of the Table II run: the profiles of density, velocity and normal
-stress at t_end against the exact solution (cesf-exact, cell averages), as a PNG, and the
-L1 errors printed.
+stress at t_end against the exact solution (cesf-exact, cell averages), as a PNG drawn by
+gnuplot, and the L1 errors printed.
 
 Usage: table2_report.py BUILD RUN_DIR DECK
 """
@@ -8,14 +8,10 @@ import os
 import subprocess
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "convergence"))
 from cesfverify import fields as F  # noqa: E402
+
+PANELS = [("density", "density [g/cc]"), ("velocity_x", "velocity [km/s]"), ("sigma_xx", "sigma_xx [GPa]")]
 
 
 def main():
@@ -28,25 +24,35 @@ def main():
                    check=True, stdout=subprocess.DEVNULL)
     cols = F.read_exact_cells(os.path.join(exact_dir, "exact-cells.csv"))
     x = pf.centres(0)
-    fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
-    print(f"Table II at {n} cells, t = {pf.time:g} us: L1 errors against the exact solution (Chapman-Jouguet limit)")
-    for ax, (name, label) in zip(axes, [("density", "density [g/cc]"), ("velocity_x", "velocity [km/s]"),
-                                        ("sigma_xx", "sigma_xx [GPa]")]):
-        u, ref = pf.field(name), F.exact_field(cols, name)
-        ax.plot(cols["x"], ref, "k-", lw=1, label="exact")
-        ax.plot(x, u, "o", ms=2.5, label=f"cesf, {n} cells")
-        ax.set_ylabel(label)
+    print(f"Table II at {n} cells, t = {pf.time:g} us: errors against the exact solution (Chapman-Jouguet limit)")
+    with open(os.path.join(run_dir, "table2-profiles.dat"), "w") as f:
+        f.write("# x " + " ".join(f"{name} exact_{name}" for name, _ in PANELS) + "\n")
+        values = [(pf.field(name), F.exact_field(cols, name)) for name, _ in PANELS]
+        for i, xi in enumerate(x):
+            f.write(f"{xi:.10g} " + " ".join(f"{u[i]:.10g} {r[i]:.10g}" for u, r in values) + "\n")
+    for (name, _), (u, ref) in zip(PANELS, values):
         e = F.error_norms(u - ref)
         print(f"  {name:11s} L1 {e['L1']:.4e}   Linf {e['Linf']:.4e}")
-    axes[0].legend()
-    axes[-1].set_xlabel("x [mm]")
-    fig.suptitle(f"Table II (Miller & Colella 2002), t = {pf.time:g} us")
-    fig.tight_layout()
-    png = os.path.join(run_dir, "table2-profiles.png")
-    tmp = png + ".tmp.png"
-    fig.savefig(tmp, dpi=120)
-    os.replace(tmp, png)  # never half-written
-    print(f"profiles: {png}")
+    # Three panels, written to a temporary name and renamed (never half-written).
+    panels = []
+    for k, (name, label) in enumerate(PANELS):
+        c = 2 + 2 * k
+        xlabel = "set xlabel 'x [mm]'" if k == len(PANELS) - 1 else "unset xlabel"
+        panels.append(f"""{xlabel}
+set ylabel '{label}'
+plot 'table2-profiles.dat' using 1:{c + 1} with lines lw 2 lc rgb 'black' title 'exact', \\
+     'table2-profiles.dat' using 1:{c} with points pt 7 ps 0.5 title 'cesf, {n} cells'""")
+    script = f"""set terminal pngcairo size 800,900 font ",10" noenhanced
+set output 'table2-profiles.tmp.png'
+set multiplot layout 3,1 title 'Table II (Miller & Colella 2002), t = {pf.time:g} us'
+set grid
+set key top right
+""" + "\n".join(panels) + "\nunset multiplot\n"
+    p = subprocess.run(["gnuplot"], input=script, text=True, cwd=run_dir, capture_output=True)
+    if p.returncode != 0:
+        raise SystemExit(f"gnuplot failed: {p.stderr.strip()}")
+    os.replace(os.path.join(run_dir, "table2-profiles.tmp.png"), os.path.join(run_dir, "table2-profiles.png"))
+    print(f"profiles: {os.path.join(run_dir, 'table2-profiles.png')}")
 
 
 if __name__ == "__main__":
