@@ -193,6 +193,27 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   };
   long interfaceCells = 0, separated = 0;
   std::vector<double> hInterface = {0.0};
+  // The ledger: per phase, initial totals; after each step the residual
+  // max_c |total − (initial − boundary outflow − interface outflow)| / scale_c over ρ, ρv,
+  // ρE (scale: |initial| + |outflow| + |interface|, with ρ's for the momentum), into
+  // run.log and, with its largest value, summary.json.
+  std::array<std::vector<Real>, 2> initial;
+  for (int ph = 0; ph < 2; ++ph) initial[ph] = level.totals(ph);
+  std::vector<double> hResidual = {0.0};
+  auto residual = [&] {
+    Real worst = 0;
+    for (int ph = 0; ph < 2; ++ph) {
+      if (!level.material(ph)) continue;
+      const std::vector<Real> now = level.totals(ph);
+      const std::vector<Real>& o = level.boundaryOutflow(ph);
+      const std::vector<Real>& x = level.interfaceOutflow(ph);
+      for (int c = 0; c < 5; ++c) {
+        const Real scale = std::fabs(initial[ph][c]) + std::fabs(o[c]) + std::fabs(x[c]) + std::fabs(initial[ph][0]);
+        worst = std::max(worst, std::fabs(now[c] - (initial[ph][c] - o[c] - x[c])) / scale);
+      }
+    }
+    return worst;
+  };
 
   // Step 5. The time loop (§5.4's step, the coupled step of §2); a deficit the
   // redistribution could not place, or an F^B that could not be estimated, stops the run.
@@ -216,7 +237,19 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
       },
       [&](long step, Real t) {
         for (int ph = 0; ph < 2; ++ph)
-          if (level.material(ph)) checkFinite(level.material(ph)->U(), std::vector<std::string>(level.material(ph)->nComp(), names[ph]), step, t);
+          if (level.material(ph))
+            checkFinite(level.material(ph)->U(), std::vector<std::string>(level.material(ph)->nComp(), names[ph]), step,
+                        t);
+        const Real r = residual();
+        hResidual.push_back(r);
+        log.line(fmt::format("# ledger after step {}: largest relative residual of mass, momentum and energy {:.3e}",
+                             step, r));
+        // Lost conservation is a failed run: 1e-10 is far above the round-off of the
+        // sums (1e-16 per term, a few thousand cells and steps) and far below any real leak.
+        if (!(r <= 1e-10))
+          throw RunError(fmt::format("the ledger does not balance after step {} (t = {:.6g}): relative residual "
+                                     "{:.3e} of mass, momentum or energy",
+                                     step, t, r));
       },
       [&](long step, Real t, Real dt) {
         fillPlot();
@@ -224,15 +257,20 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
       },
       totals,
       [&] {
-        // The ledger: what each phase lost through the domain's ends (its totals' change
-        // less this is what the coupled step failed to conserve: round-off).
+        // The ledger: what each phase lost through the domain's ends and through its
+        // interfaces, and the largest residual over the run.
         std::size_t idx = 0;
         for (int ph = 0; ph < 2; ++ph) {
           if (!level.material(ph)) continue;
           const std::vector<Real>& o = level.boundaryOutflow(ph);
-          for (std::size_t c = 0; c < o.size(); ++c, ++idx)
-            sum.metrics.push_back({"ledger." + totalNames[idx] + ".outflow", o[c]});
+          const std::vector<Real>& x = level.interfaceOutflow(ph);
+          for (std::size_t c = 0; c < o.size(); ++c, ++idx) {
+            sum.metrics.push_back({"ledger." + totalNames[idx] + ".boundary_outflow", o[c]});
+            sum.metrics.push_back({"ledger." + totalNames[idx] + ".interface_outflow", x[c]});
+          }
         }
+        sum.metrics.push_back({"ledger.residual_max", *std::max_element(hResidual.begin(), hResidual.end())});
+        sum.series.push_back({"ledger.residual", hResidual});
         sum.metrics.push_back({"coupled.interface_cell_steps", static_cast<double>(interfaceCells)});
         sum.metrics.push_back({"coupled.separated_cell_steps", static_cast<double>(separated)});
         sum.series.push_back({"coupled.interface_cells", hInterface});

@@ -128,6 +128,10 @@ class CoupledLevel {
   /// Σ over the steps of the fluxes of phase a out of the domain through its boundary
   /// faces (Σ A F, outward positive), per component.
   const std::vector<Real>& boundaryOutflow(int a) const { return outflow_[a]; }
+  /// Σ over the steps of what phase a gave through its interfaces (Σ A^B F^B, eq. 151
+  /// with the normal out of the phase), per component. Over both phases the momentum and
+  /// energy parts cancel (the tractions are equal and opposite), and the mass part is 0.
+  const std::vector<Real>& interfaceOutflow(int a) const { return exchange_[a]; }
 
  private:
   void extendPhases();
@@ -143,7 +147,7 @@ class CoupledLevel {
   LevelData<D> vInterface_;              ///< eq. 153 where solved (3 components)
   LevelData<D> hasStar_;                 ///< 1 where an interface problem was solved
   std::array<LevelData<D>, 2> fB_;       ///< F^B per material phase where solved
-  std::array<std::vector<Real>, 2> outflow_;
+  std::array<std::vector<Real>, 2> outflow_, exchange_;
   long separated_ = 0, interfaces_ = 0;
 };
 

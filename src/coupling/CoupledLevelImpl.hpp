@@ -74,6 +74,7 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhas
     if (phases_[a].material) {
       fB_[a] = LevelData<D>(layout, phases_[a].material->nComp(), 2);
       outflow_[a].assign(phases_[a].material->nComp(), 0.0);
+      exchange_[a].assign(phases_[a].material->nComp(), 0.0);
     }
   }
   vInterface_ = LevelData<D>(layout, 3, 2);
@@ -107,6 +108,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   for (int a = 0; a < 2; ++a)
     if (phases_[a].material) fB_[a].setVal(0);
   long count = 0, sep = 0;
+  hydro::collectively([&] {
   for (int l = 0; l < frac_.numLocal(); ++l) {
     const ConstView L = frac_[l].constView(), P = planes[l].planes[0].constView();
     const View vi = vInterface_[l].view(), hs = hasStar_[l].view();
@@ -162,6 +164,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
       }
     });
   }
+  });
   interfaces_ = mpi::allSumInt(count);
   separated_ = mpi::allSumInt(sep);
   vInterface_.exchange();
@@ -255,9 +258,25 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     LevelData<D> Uref(layout_, nc, 2), deficit(layout_, nc, 2);
     std::vector<FArray<D>> U0(static_cast<std::size_t>(frac_.numLocal()));
     std::vector<int> ids;
-    std::vector<std::vector<Real>> outByBox;
+    std::vector<std::vector<Real>> outByBox, exByBox;
+    // Every box of this rank in one collective section: a RunError on one rank (a state
+    // its solver refuses) stops every rank at the same point, with the message.
+    hydro::collectively([&] {
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const Box<D>& vb = U.validBox(l);
+      // A box where the phase is neither present nor extended computes nothing for it
+      // (its cells hold the absent state; U^ref = 0 and no deficit, so it neither gives
+      // nor receives in the redistribution).
+      bool active = false;
+      const ConstView cl = cls_[a][l].constView();
+      forEachCell(vb, [&](int i, int j, int k) { active = active || int(cl(i, j, k)) != kAbsent; });
+      if (!active) {
+        ids.push_back(U.globalIndex(l));
+        outByBox.push_back(std::vector<Real>(nc, 0.0));
+        exByBox.push_back(std::vector<Real>(nc, 0.0));
+        U0[l] = detail::copyOf(U[l]);
+        continue;
+      }
       // Step 5. The apertures (eqs. 42–47) from this phase's planes, and F^B (§6.2.2).
       const FArray<D> p0 = a == 0 ? detail::copyOf(planes0[l].planes[0]) : detail::negatedPlanes(planes0[l].planes[0]);
       const FArray<D> p1 = a == 0 ? detail::copyOf(planes1[l].planes[0]) : detail::negatedPlanes(planes1[l].planes[0]);
@@ -287,7 +306,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       masks.present = present.view();
       masks.firstOrder = first.view();
       hydro::BoxFluxes<D> F;
-      hydro::collectively([&] { m->computeFluxes(l, masks, dt, F); });
+      m->computeFluxes(l, masks, dt, F);
       // Step 7a. The hybrid update and the deficits (eqs. 11, 13–15).
       U0[l] = detail::copyOf(U[l]);
       CutCellInputs<D> in;
@@ -318,17 +337,31 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
           for (int c = 0; c < nc; ++c) out[c] += s * Ad(i, j, k) * Fd(i, j, k, c);
         });
       }
+      // And what it gives through its interfaces (Σ A^B F^B).
+      std::vector<Real> ex(nc, 0.0);
+      const ConstView ab = AB.view(), fb = FB.view();
+      forEachCell(vb, [&](int i, int j, int k) {
+        if (ab(i, j, k) != 0)
+          for (int c = 0; c < nc; ++c) ex[c] += ab(i, j, k) * fb(i, j, k, c);
+      });
       ids.push_back(U.globalIndex(l));
       outByBox.push_back(std::move(out));
+      exByBox.push_back(std::move(ex));
     }
+    });
     const std::vector<Real> o = mpi::orderedSum(ids, outByBox, layout_.size(), nc);
-    for (int c = 0; c < nc; ++c) outflow_[a][c] += o[c];
+    const std::vector<Real> x = mpi::orderedSum(ids, exByBox, layout_.size(), nc);
+    for (int c = 0; c < nc; ++c) {
+      outflow_[a][c] += o[c];
+      exchange_[a][c] += x[c];
+    }
     // Step 7b. Redistribution (eqs. 16–17) with the neighbours' deficits and weights.
     Uref.exchange();
     deficit.exchange();
     rep.unplaced[a].assign(nc, 0.0);
     std::vector<Real> absent(nc);
     m->absentConserved(absent.data());
+    hydro::collectively([&] {
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const Box<D>& vb = U.validBox(l);
       std::vector<Real> lost(nc, 0.0);
@@ -343,8 +376,9 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         for (int c = 0; c < nc; ++c) u(i, j, k, c) = absent[c];
       });
       // Step 7c. The sources (eq. 63; the solid's plastic return and constraints).
-      hydro::collectively([&] { m->sources(l, U0[l].view(), u, dt); });
+      m->sources(l, U0[l].view(), u, dt);
     }
+    });
   }
   rep.interfaceCells = interfaces_;
   rep.separatedCells = separated_;

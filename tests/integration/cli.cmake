@@ -60,6 +60,16 @@ add_test(NAME cli_solid_run_outputs
 set_tests_properties(cli_solid_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
   ENVIRONMENT "${CESF_MPIEXEC_ENV}")
 
+# The coupled run (Table II, inert, copper and gas as two phases): bitwise the same on 1
+# and 2 ranks and for 8- and 16-cell boxes, with the interface crossing box boundaries.
+add_test(NAME cli_coupled_run_outputs
+  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DPYTHON=/usr/bin/python3 -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/test-runs-coupled
+          -DDECK=${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml -DCELLS=[100] -DTEND=5.0
+          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
+set_tests_properties(cli_coupled_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
+  ENVIRONMENT "${CESF_MPIEXEC_ENV}")
+
 # The 1D hard cases of the solid (verification/solid-hard/): 10^4 steps each of a 5 km/s
 # impact and of a release to 12 GPa of tension, without a failed step; in 1D the
 # constraints hold to round-off (1e-13: a few hundred ulps of O(1) determinants).

@@ -196,6 +196,18 @@ TEST_CASE("coupled 1D: copper striking an inert gas conserves the totals and fol
     INFO("momentum " << mom0 << " -> " << mom1 << ", energy " << en0 << " -> " << en1);
     CHECK(std::fabs(mom1 - mom0) <= 1e-12 * std::fabs(mom0));
     CHECK(std::fabs(en1 - en0) <= 1e-12 * std::fabs(en0));
+    // The ledger phase by phase: each phase's change is what left through the ends and
+    // what it gave through the interface; the interface parts cancel between the phases.
+    const std::vector<Real> cx = p.level->interfaceOutflow(0), gx = p.level->interfaceOutflow(1);
+    for (int c : {0, 1, 4}) {  // ρ, ρv_x, ρE in both layouts
+      const Real scale = std::fabs(c0[c]) + std::fabs(g0[c]) + std::fabs(cx[c]) + std::fabs(co[c]) + std::fabs(go[c]);
+      INFO("component " << c << ": copper gave " << cx[c] << ", gas gave " << gx[c]);
+      CHECK(std::fabs(c1[c] - (c0[c] - co[c] - cx[c])) <= 1e-12 * scale);
+      CHECK(std::fabs(g1[c] - (g0[c] - go[c] - gx[c])) <= 1e-12 * scale);
+      CHECK(std::fabs(cx[c] + gx[c]) <= 1e-12 * scale);
+    }
+    CHECK(cx[0] == 0);
+    CHECK(std::fabs(cx[1]) > 0);  // the gas pushed back on the copper
     err[k] = p.copperVelocityError(exact, t);
     INFO("n " << p.n << ": L1(v) of the copper " << err[k] << ", u* " << exact.interfaceVelocity());
     CHECK(err[k] < 0.05 * 0.2 * 0.5);
