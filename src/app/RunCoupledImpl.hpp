@@ -93,7 +93,9 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
     const View L = level.fractions()[l].view();
     forEachCell(level.fractions().validBox(l), [&](int i, int j, int k) {
       const Real lo = domain.faceCoord(0, i);
-      const Real a = std::clamp((r.x0 - lo) / domain.dx(0), 0.0, 1.0);
+      Real a = std::clamp((r.x0 - lo) / domain.dx(0), 0.0, 1.0);
+      if (a <= vo.floor) a = 0;  // eq. (27) on the initial data too: a plane on a face
+      if (a >= 1 - vo.floor) a = 1;  // gives 0 and 1, not their roundings
       L(i, j, k, 0) = a;
       L(i, j, k, 1) = 1 - a;
       for (int ph = 0; ph < 2; ++ph) {

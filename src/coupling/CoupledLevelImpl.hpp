@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "advection/CellToFace.hpp"
@@ -118,15 +120,21 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
       // cell the tⁿ plane's; in a one-phase cell whose face is the interface (a face
       // neighbour holds only the other phase), the sum of the outward face normals toward
       // phase 1 — the cell's own and the other phase's extended state meet there.
+      // Full and empty as eq. (27) counts them (within ε of 1 and 0), so that fractions
+      // a rounding away from 0 or 1 (an initial plane on a face) still see the face.
+      const Real eps = std::max(vof_.options().floor, Real(64) * std::numeric_limits<Real>::epsilon());
+      auto full = [&](Real x) { return x >= 1 - eps; };
+      auto empty = [&](Real x) { return x <= eps; };
       materials::Vec3 n = materials::Vec3::Zero();
-      if (l0 > 0 && l0 < 1) {
+      const bool oneSided = full(l0) || empty(l0);
+      if (!oneSided) {
         for (int d = 0; d < D; ++d) n(d) = P(i, j, k, d);
       } else {
         for (int d = 0; d < D; ++d)
           for (int s = -1; s <= 1; s += 2) {
             const Real ln = L(i + s * (d == 0), j + s * (d == 1), k + s * (d == 2), 0);
-            if (l0 == 1 && ln == 0) n(d) += s;  // phase 1 beyond this face
-            if (l0 == 0 && ln == 1) n(d) -= s;  // phase 0 beyond it: n points back here
+            if (full(l0) && empty(ln)) n(d) += s;  // phase 1 beyond this face
+            if (empty(l0) && full(ln)) n(d) -= s;  // phase 0 beyond it: n points back here
           }
       }
       if (!(n.norm() > 0)) return;  // no interface here (or no plane: §6.2.2's estimate)
@@ -298,6 +306,12 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       spaceTimeApertures<D>(vb, ai, Av, AB.view(), nT.view());
       FArray<D> has = detail::copyOf(hasStar_[l]), FB = detail::copyOf(fB_[a][l]);
       rep.unresolvedFB += estimateMissingBoundaryFlux<D>(vb, nc, AB.view(), has.view(), FB.view());
+      if (std::getenv("CESF_DEBUG_FB"))
+        forEachCell(vb, [&](int i, int j, int k) {
+          if (AB.view()(i, j, k) != 0 && has.view()(i, j, k) == 0)
+            std::fprintf(stderr, "phase %d cell %d: AB %g frac0 %g frac1 %g cls %d\n", a, i, AB.view()(i, j, k),
+                         ai.frac0(i, j, k), ai.frac1(i, j, k), int(cls_[a][l].constView()(i, j, k)));
+        });
       // Step 6. The phase's own CTU fluxes on its present and extended cells (§4.2).
       const Box<D> gm = grow(vb, m->ghost());
       FArray<D> present(gm, 1, 0.0), first(gm, 1, 0.0);

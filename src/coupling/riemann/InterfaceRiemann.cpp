@@ -273,10 +273,11 @@ InterfaceSide rigidSide(Real w) {
 Vec3 interfaceVelocity(const InterfaceStar& s) {
   if (s.separated)
     throw LogicError("interfaceVelocity: the sides have separated; each front moves with its own side's velocity");
+  // Eq. (153a): the normal component is single valued; the tangential ones are averaged
+  // with the starred densities. A gas released into vacuum expands to zero density (ρ* =
+  // 0 on both sides): the two sides' velocities are then the material's, equal weights.
   const Real m = s.rhoL + s.rhoR;
-  if (!(m > 0)) throw LogicError("interfaceVelocity: no starred density on either side");
-  // Eq. (153a): the normal component is single valued; the tangential ones are averaged.
-  const Vec3 avg = (s.rhoL * s.vL + s.rhoR * s.vR) / m;
+  const Vec3 avg = m > 0 ? Vec3((s.rhoL * s.vL + s.rhoR * s.vR) / m) : Vec3(0.5 * (s.vL + s.vR));
   return Vec3(s.vn, avg(1), avg(2));
 }
 

@@ -120,7 +120,8 @@ InterfaceStar solveInterface(const InterfaceSide& L, const InterfaceSide& R,
 
 /// The interface velocity of eq. (153a) in the frame: v*_n, and the tangential star
 /// velocities of the two sides averaged with their starred densities (the material
-/// side's alone when the other is vacuum or a wall). LogicError when the sides have
+/// side's alone when the other is vacuum or a wall; a gas expanded to zero density into
+/// vacuum: the mean of vL and vR, both the gas's). LogicError when the sides have
 /// separated: each then has its own front, moving with vL and vR.
 Vec3 interfaceVelocity(const InterfaceStar& s);
 
