@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "advection/CellToFace.hpp"
@@ -306,12 +304,6 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       spaceTimeApertures<D>(vb, ai, Av, AB.view(), nT.view());
       FArray<D> has = detail::copyOf(hasStar_[l]), FB = detail::copyOf(fB_[a][l]);
       rep.unresolvedFB += estimateMissingBoundaryFlux<D>(vb, nc, AB.view(), has.view(), FB.view());
-      if (std::getenv("CESF_DEBUG_FB"))
-        forEachCell(vb, [&](int i, int j, int k) {
-          if (AB.view()(i, j, k) != 0 && has.view()(i, j, k) == 0)
-            std::fprintf(stderr, "phase %d cell %d: AB %g frac0 %g frac1 %g cls %d\n", a, i, AB.view()(i, j, k),
-                         ai.frac0(i, j, k), ai.frac1(i, j, k), int(cls_[a][l].constView()(i, j, k)));
-        });
       // Step 6. The phase's own CTU fluxes on its present and extended cells (§4.2).
       const Box<D> gm = grow(vb, m->ghost());
       FArray<D> present(gm, 1, 0.0), first(gm, 1, 0.0);
