@@ -70,6 +70,17 @@ add_test(NAME cli_coupled_run_outputs
 set_tests_properties(cli_coupled_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
   ENVIRONMENT "${CESF_MPIEXEC_ENV}")
 
+# Mirror invariance of the coupled run: Table II (inert) with the copper on the left and,
+# mirrored, on the right gives mirror images. Not bitwise (the frames of eq. 123 for ±x,
+# the order of sums): round-off over 100 steps of strong shocks, amplified where limiters
+# and upwind choices switch (measured 1.3e-12 of a field's range); an asymmetry of the
+# method (a sign, an index) shows at 1e-3 or more. Tolerance 1e-10.
+add_test(NAME coupled_mirror_table2
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_mirror.py $<TARGET_FILE:cesf>
+          ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml
+          ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-mirror.toml 100
+          ${CMAKE_BINARY_DIR}/test-coupled-mirror 1e-10)
+
 # The 1D hard cases of the solid (verification/solid-hard/): 10^4 steps each of a 5 km/s
 # impact and of a release to 12 GPa of tension, without a failed step; in 1D the
 # constraints hold to round-off (1e-13: a few hundred ulps of O(1) determinants).
