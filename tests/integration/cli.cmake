@@ -81,6 +81,14 @@ add_test(NAME coupled_mirror_table2
           ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-mirror.toml 100
           ${CMAKE_BINARY_DIR}/test-coupled-mirror 1e-10)
 
+# The coupled run of two gases (a tracked interface between γ = 1.4 and 2.85) on a 1D, a
+# 2D and a 3D grid, uniform in y and z: every row of the 2D and 3D runs is the 1D run's,
+# to round-off of the different operation order (measured 2.7e-12 of a field's range;
+# the tolerance 1e-10 is far below any D-dependent error of the method, O(1e-3)).
+add_test(NAME coupled_dims_two_gases
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_dims.py $<TARGET_FILE:cesf>
+          ${CMAKE_SOURCE_DIR}/verification/coupled-pairs/two-gases.toml 100 200 ${CMAKE_BINARY_DIR}/test-coupled-dims 1e-10)
+
 # The 1D hard cases of the solid (verification/solid-hard/): 10^4 steps each of a 5 km/s
 # impact and of a release to 12 GPa of tension, without a failed step; in 1D the
 # constraints hold to round-off (1e-13: a few hundred ulps of O(1) determinants).
