@@ -85,7 +85,8 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   vo.floor = deck.getReal("coupled.vof_floor");
   const coupling::SolidContact contact =
       deck.getString("coupled.contact") == "slip" ? coupling::SolidContact::Slip : coupling::SolidContact::Stick;
-  coupling::CoupledLevel<D> level(layout, std::move(phases), kinds, vo, contact);
+  coupling::CoupledLevel<D> level(layout, std::move(phases), kinds, vo, contact,
+                                  deck.getBool("coupled.velocity_correction"));
 
   // Step 2. Initial data: the plane x = x0, exact cut fractions; each phase's state where
   // it is, its absent state elsewhere.

@@ -20,6 +20,10 @@ void registerCoupledKeys(io::Schema& s) {
   c.add(KeySpec::real("vof_floor", "epsilon of eq. (27): fractions at or below it become 0, at or above 1 - epsilon 1")
             .byDefault(1e-7)
             .in(NumRange::closedOpen(0, 0.5)));
+  c.add(KeySpec::boolean("velocity_correction", "the interface-velocity correction of the extended states, eqs. "
+                                                 "(50)-(52): their velocity moved toward the interface's normal velocity "
+                                                 "(off by default: docs/method.md)")
+            .byDefault(false));
   io::addPhysicsSection(s, "coupled");
   s.addRule({"coupled-riemann", "run.physics = \"coupled\" needs a [riemann] section (its two sides are the phases)",
              [](io::RuleContext& ctx) {

@@ -17,6 +17,11 @@
 ///     phase: an interface resting on a face, as at the start of the paper's problems),
 ///     with the face normal and the other phase's extended state; without it such a
 ///     cell would get A^B ≠ 0 as soon as the interface leaves the face, and no F^B;
+///     Then each material phase's extended cells get the interface-velocity correction of
+///     eqs. (50)–(52) (the Pilliod mean of [n·(v^interface − v)] n of the nearby interface
+///     cells; optional and off by default: the paper reports it for "certain stiff
+///     modeling experiments", not for its examples, and here it gains nothing on Table II
+///     and breaks the release of a gas into vacuum, docs/method.md);
 ///  4. the interface velocity field (eqs. 152–153, extended into vacuum), averaged to the
 ///     faces (eq. 28); the fractions advanced (eqs. 24–27) and the tⁿ⁺¹ planes;
 ///  5. each phase's space–time apertures and A^B (eqs. 42–47), F^B estimated where A^B ≠ 0
@@ -110,7 +115,7 @@ class CoupledLevel {
   /// kinds (for the fractions and the velocity fields); `contact` for two solids.
   CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhase<D>, 2> phases,
                const std::array<std::array<BCKind, 2>, D>& kinds, interface::VofOptions vof = {},
-               SolidContact contact = SolidContact::Stick);
+               SolidContact contact = SolidContact::Stick, bool velocityCorrection = false);
 
   /// Λ of the two phases (components 0, 1).
   LevelData<D>& fractions() { return frac_; }
@@ -135,6 +140,7 @@ class CoupledLevel {
 
  private:
   void extendPhases();
+  void correctExtendedVelocities();
   void solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes);
 
   const BoxLayout<D>& layout_;
@@ -142,9 +148,11 @@ class CoupledLevel {
   PhysBC<D> scalarBC_, vectorBC_, oneBC_;
   interface::VofAdvection<D> vof_;
   SolidContact contact_;
+  bool velocityCorrection_;
   LevelData<D> frac_;
   std::array<LevelData<D>, 2> cls_;      ///< extension classes per phase
   LevelData<D> vInterface_;              ///< eq. 153 where solved (3 components)
+  LevelData<D> normal_;                  ///< the interface normal (out of phase 0) where solved
   LevelData<D> hasStar_;                 ///< 1 where an interface problem was solved
   std::array<LevelData<D>, 2> fB_;       ///< F^B per material phase where solved
   std::array<std::vector<Real>, 2> outflow_, exchange_;

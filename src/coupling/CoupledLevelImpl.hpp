@@ -55,14 +55,15 @@ inline std::vector<Parity> velocityParities() { return {Parity::vector(0), Parit
 template <int D>
 CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhase<D>, 2> phases,
                               const std::array<std::array<BCKind, 2>, D>& kinds, interface::VofOptions vof,
-                              SolidContact contact)
+                              SolidContact contact, bool velocityCorrection)
     : layout_(layout),
       phases_(std::move(phases)),
       scalarBC_(kinds, std::vector<Parity>(2, Parity::scalar())),
       vectorBC_(kinds, detail::velocityParities()),
       oneBC_(kinds, std::vector<Parity>(1, Parity::scalar())),
       vof_(scalarBC_, vof),
-      contact_(contact) {
+      contact_(contact),
+      velocityCorrection_(velocityCorrection) {
   if (!phases_[0].material && !phases_[1].material)
     throw InputError("coupled level: at least one of the two phases must be a material, not vacuum");
   int clsGhost = 2;
@@ -78,6 +79,7 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhas
     }
   }
   vInterface_ = LevelData<D>(layout, 3, 2);
+  normal_ = LevelData<D>(layout, 3, 2);
   hasStar_ = LevelData<D>(layout, 1, 2);
 }
 
@@ -104,6 +106,7 @@ void CoupledLevel<D>::extendPhases() {
 template <int D>
 void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes) {
   vInterface_.setVal(0);
+  normal_.setVal(0);
   hasStar_.setVal(0);
   for (int a = 0; a < 2; ++a)
     if (phases_[a].material) fB_[a].setVal(0);
@@ -111,7 +114,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   hydro::collectively([&] {
   for (int l = 0; l < frac_.numLocal(); ++l) {
     const ConstView L = frac_[l].constView(), P = planes[l].planes[0].constView();
-    const View vi = vInterface_[l].view(), hs = hasStar_[l].view();
+    const View vi = vInterface_[l].view(), hs = hasStar_[l].view(), nv = normal_[l].view();
     forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
       const Real l0 = L(i, j, k, 0);
       // Step 1. The normal out of phase 0 and the frame of eq. (125): in a two-phase
@@ -155,7 +158,10 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
         v = m > 0 ? materials::Vec3((st.rhoL * st.vL + st.rhoR * st.vR) / m) : materials::Vec3(0.5 * (st.vL + st.vR));
       }
       const materials::Vec3 vg = fromFrame(R, v);
-      for (int c = 0; c < 3; ++c) vi(i, j, k, c) = vg(c);
+      for (int c = 0; c < 3; ++c) {
+        vi(i, j, k, c) = vg(c);
+        nv(i, j, k, c) = n(c);
+      }
       hs(i, j, k) = 1;
       // Step 4. Each material side's F^B (eq. 151) with the normal out of its phase.
       const materials::Vec3 t = tractionFromFrame(R, st.t);
@@ -175,10 +181,42 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   separated_ = mpi::allSumInt(sep);
   vInterface_.exchange();
   vectorBC_.fill(vInterface_);
+  normal_.exchange();
+  vectorBC_.fill(normal_);
   hasStar_.exchange();
   oneBC_.fill(hasStar_);
   for (int a = 0; a < 2; ++a)
     if (phases_[a].material) fB_[a].exchange();
+}
+
+template <int D>
+void CoupledLevel<D>::correctExtendedVelocities() {
+  for (int a = 0; a < 2; ++a) {
+    MaterialPhase<D>* m = phases_[a].material.get();
+    if (!m) continue;
+    hydro::collectively([&] {
+      for (int l = 0; l < frac_.numLocal(); ++l) {
+        // Eq. (50) in the interface cells: Δv = [n·(v^interface − v)] n with this phase's
+        // own (or extended) velocity v there.
+        const Box<D> g2 = grow(frac_.validBox(l), 2);
+        FArray<D> dv(g2, 3, 0.0);
+        const View DV = dv.view();
+        const ConstView hs = hasStar_[l].constView(), vi = vInterface_[l].constView(), nv = normal_[l].constView();
+        const ConstView cl = cls_[a][l].constView();
+        forEachCell(g2, [&](int i, int j, int k) {
+          if (!(hs(i, j, k) > 0) || int(cl(i, j, k)) == kAbsent) return;
+          const materials::Vec3 n(nv(i, j, k, 0), nv(i, j, k, 1), nv(i, j, k, 2));
+          const materials::Vec3 d = n.dot(materials::Vec3(vi(i, j, k, 0), vi(i, j, k, 1), vi(i, j, k, 2)) -
+                                          m->velocity(l, i, j, k)) * n;
+          for (int c = 0; c < 3; ++c) DV(i, j, k, c) = d(c);
+        });
+        // Eqs. (51)–(52) on the extended cells (ρ and the internal energy kept).
+        correctExtendedVelocity<D>(frac_.validBox(l), cls_[a][l].constView(), dv.view(), hasStar_[l].constView(),
+                                   m->U()[l].view(), 1, 4);
+      }
+    });
+    m->fillGhosts();
+  }
 }
 
 template <int D>
@@ -219,6 +257,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   // Step 3. The tⁿ planes; the interface problems of the two-phase cells (§5.3).
   const auto planes0 = vof_.planesOfLevel(frac_, 1);
   solveInterfaces(planes0);
+  if (velocityCorrection_) correctExtendedVelocities();
   // Step 4. The interface velocity field (eqs. 152–153, extended into vacuum), its face
   // averages (eq. 28), the fractions at tⁿ⁺¹ (eqs. 24–27) and their planes.
   LevelData<D> vField(layout_, 3, 2);

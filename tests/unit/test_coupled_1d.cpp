@@ -41,7 +41,7 @@ struct Problem {
   bool mirrored;  ///< copper on the right of 1 − x0, the states mirrored (x → 1 − x)
 
   Problem(int n_, int maxBox, bool vac, const ref::PointState& l, const ref::PointState& r, Real x0_,
-          bool mirror = false)
+          bool mirror = false, bool velocityCorrection = false)
       : n(n_), domain(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {1.0 / n}),
         layout(domain, maxBox, 1), left(mirror ? ref::mirror(l) : l), right(mirror ? ref::mirror(r) : r), vacuum(vac),
         x0(x0_), mirrored(mirror) {
@@ -63,7 +63,8 @@ struct Problem {
     } else {
       phases[1] = {"vacuum", nullptr};
     }
-    level = std::make_unique<CoupledLevel<1>>(layout, std::move(phases), kinds);
+    level = std::make_unique<CoupledLevel<1>>(layout, std::move(phases), kinds, interface::VofOptions{},
+                                              SolidContact::Stick, velocityCorrection);
     fill();
   }
 
@@ -231,4 +232,27 @@ TEST_CASE("coupled 1D: the solid-fluid problem mirrored gives the mirrored resul
   for (int i = 0; i < 100; ++i) worst = std::max(worst, std::fabs(va[i] + vb[99 - i]));
   INFO("largest mirror difference " << worst);
   CHECK(worst <= 5e-13 * 0.2);
+}
+
+TEST_CASE("coupled 1D: with the velocity correction of eqs. 50-52 the solid-fluid problem still conserves",
+          "[coupling][coupled]") {
+  // The correction changes only extended cells (not counted in the totals): the ledger
+  // holds as without it, and the error stays within the same bound (measured: 1.92e-4
+  // against 1.85e-4 without at 200 cells).
+  const ref::MaterialSpec g = inertGasSpec();
+  const ref::PointState cu = testing::copperAt(1.0, Vec3(0.2, 0, 0));
+  const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
+  const ref::RiemannSolution exact = ref::solveRiemann(testing::copperSpec(), cu, g, gs, 0.5);
+  Problem p(200, 32, false, cu, gs, 0.5, false, true);
+  const std::vector<Real> c0 = p.level->totals(0), g0 = p.level->totals(1);
+  p.run(0.05);
+  const std::vector<Real> c1 = p.level->totals(0), g1 = p.level->totals(1);
+  for (int c : {0, 1, 4}) {
+    const Real scale = std::fabs(c0[c]) + std::fabs(g0[c]) + std::fabs(p.level->interfaceOutflow(0)[c]);
+    CHECK(std::fabs(c1[c] - (c0[c] - p.level->boundaryOutflow(0)[c] - p.level->interfaceOutflow(0)[c])) <= 1e-12 * scale);
+    CHECK(std::fabs(g1[c] - (g0[c] - p.level->boundaryOutflow(1)[c] - p.level->interfaceOutflow(1)[c])) <= 1e-12 * scale);
+  }
+  const Real e = p.copperVelocityError(exact, 0.05);
+  INFO("L1(v) with the correction " << e);
+  CHECK(e < 0.05 * 0.2 * 0.5);
 }
