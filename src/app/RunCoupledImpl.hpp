@@ -203,6 +203,20 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   std::array<std::vector<Real>, 2> initial;
   for (int ph = 0; ph < 2; ++ph) initial[ph] = level.totals(ph);
   std::vector<double> hResidual = {0.0};
+  // The smallest nonzero fraction a phase had after any step (the cut cells the step
+  // handled at the run's CFL number, §2: no step reduction for small cells).
+  Real minFraction = 1;
+  auto smallestFraction = [&] {
+    Real m = 1;
+    for (int l = 0; l < level.fractions().numLocal(); ++l) {
+      const ConstView L = level.fractions()[l].constView();
+      forEachCell(level.fractions().validBox(l), [&](int i, int j, int k) {
+        for (int ph = 0; ph < 2; ++ph)
+          if (L(i, j, k, ph) > 0) m = std::min(m, L(i, j, k, ph));
+      });
+    }
+    return mpi::allMin(m);
+  };
   auto residual = [&] {
     Real worst = 0;
     for (int ph = 0; ph < 2; ++ph) {
@@ -245,6 +259,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
                         t);
         const Real r = residual();
         hResidual.push_back(r);
+        minFraction = std::min(minFraction, smallestFraction());
         log.line(fmt::format("# ledger after step {}: largest relative residual of mass, momentum and energy {:.3e}",
                              step, r));
         // Lost conservation is a failed run: 1e-10 is far above the round-off of the
@@ -273,6 +288,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
           }
         }
         sum.metrics.push_back({"ledger.residual_max", *std::max_element(hResidual.begin(), hResidual.end())});
+        sum.metrics.push_back({"coupled.smallest_fraction", minFraction});
         sum.series.push_back({"ledger.residual", hResidual});
         sum.metrics.push_back({"coupled.interface_cell_steps", static_cast<double>(interfaceCells)});
         sum.metrics.push_back({"coupled.separated_cell_steps", static_cast<double>(separated)});
