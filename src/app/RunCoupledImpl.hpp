@@ -42,7 +42,8 @@ coupling::CoupledPhase<D> coupledPhase(const io::Deck& deck, const setup::Rieman
                                        const std::array<std::array<BCKind, 2>, D>& kinds, std::vector<Real>& U) {
   coupling::CoupledPhase<D> p;
   p.name = side.material;
-  if (side.isVacuum()) return p;
+  p.rigid = side.isRigid();
+  if (side.isVacuum() || side.isRigid()) return p;
   const materials::MaterialDef m = coupledMaterial(deck, side.material);
   if (m.solid) {
     auto model = std::dynamic_pointer_cast<const materials::ElasticPlasticSolid>(m.solid);

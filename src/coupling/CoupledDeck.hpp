@@ -2,7 +2,8 @@
 /// \file CoupledDeck.hpp
 /// \brief The deck's `[coupled]` section: two phases on one grid (run.physics =
 /// "coupled"), posed by the `[riemann]` section: its left material is phase 0, its right
-/// one (or vacuum) phase 1, the interface the plane x = x0.
+/// one phase 1 (a material, "vacuum", or "rigid": a wall at rest), the interface the
+/// plane x = x0.
 ///
 /// \code
 ///   [coupled]

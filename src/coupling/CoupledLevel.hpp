@@ -91,11 +91,13 @@ class MaterialPhase {
   virtual int reach() const = 0;
 };
 
-/// One of the two phases of a coupled level: a material (fluid or solid) or vacuum.
+/// One of the two phases of a coupled level: a material (fluid or solid), vacuum, or a
+/// rigid wall at rest (v_n = 0; the fractions then stay as they are).
 template <int D>
 struct CoupledPhase {
   std::string name;
-  std::unique_ptr<MaterialPhase<D>> material;  ///< null for vacuum
+  std::unique_ptr<MaterialPhase<D>> material;  ///< null for vacuum and a wall
+  bool rigid = false;                          ///< a wall at rest (material null)
 };
 
 /// What one coupled step did (over the level).

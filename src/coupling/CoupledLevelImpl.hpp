@@ -144,7 +144,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
       // Step 2. The two sides in the frame, the interface problem (§5.3).
       auto sideOf = [&](int a) {
         const MaterialPhase<D>* m = phases_[a].material.get();
-        return m ? m->side(l, i, j, k, R, n) : vacuumSide();
+        return m ? m->side(l, i, j, k, R, n) : (phases_[a].rigid ? rigidSide(0) : vacuumSide());
       };
       const InterfaceStar st = solveInterface(sideOf(0), sideOf(1), contact_);
       ++count;
@@ -291,7 +291,10 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   }
   LevelData<D> frac0(layout_, 2, frac_.ghost());
   for (int l = 0; l < frac_.numLocal(); ++l) frac0[l].copy(frac_[l], frac_[l].box(), 0, 0, 2);
-  rep.vof = vof_.advance(frac_, dt, fv);
+  // A rigid wall at rest does not move: the fractions stay (the interface velocity at
+  // its faces is 0 by eq. 153, but eq. 28 would average in the fluid's).
+  const bool wall = phases_[0].rigid || phases_[1].rigid;
+  if (!wall) rep.vof = vof_.advance(frac_, dt, fv);
   const auto planes1 = vof_.planesOfLevel(frac_, 1);  // (fills the fractions' ghosts)
 
   // Steps 5–7 for each material phase.

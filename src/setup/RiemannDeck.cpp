@@ -49,17 +49,21 @@ void checkSide(io::RuleContext& c, const std::string& side, const std::set<std::
   const std::string path = "riemann." + side;
   auto mat = c.string(path + ".material");
   if (!mat) return;
-  const bool vac = *mat == "vacuum", gas = gases.count(*mat) > 0, solid = solids.count(*mat) > 0;
+  // "rigid" (a wall at rest) is a phase of the coupled solver only: the exact oracle has
+  // no wall side (its solution is the mirror problem's).
+  const bool rigid = *mat == "rigid" && c.string("run.physics").value_or("") == "coupled";
+  const bool vac = *mat == "vacuum" || rigid, gas = gases.count(*mat) > 0, solid = solids.count(*mat) > 0;
   if (!vac && !gas && !solid) {
-    c.error(path + ".material", fmt::format("{}.material = \"{}\" names no [[material]] (and is not \"vacuum\")",
-                                            path, *mat));
+    c.error(path + ".material",
+            fmt::format("{}.material = \"{}\" names no [[material]] (and is not \"vacuum\"{})", path, *mat,
+                        *mat == "rigid" ? "; \"rigid\" needs run.physics = \"coupled\"" : ""));
     return;
   }
   auto forbid = [&](const char* key, const char* why) {
     if (c.node(path + "." + key)) c.error(path + "." + key, fmt::format("{}.{} is not used {}", path, key, why));
   };
   if (vac) {
-    for (const char* k : {"rho", "p", "e", "g"}) forbid(k, "for vacuum");
+    for (const char* k : {"rho", "p", "e", "g"}) forbid(k, rigid ? "for a rigid wall" : "for vacuum");
     return;
   }
   if (gas) {

@@ -32,7 +32,7 @@ namespace cesf::setup {
 
 /// One side of a `[riemann]` problem as the deck gives it (the model fills the rest).
 struct RiemannSide {
-  std::string material;            ///< a [[material]] name or "vacuum"
+  std::string material;            ///< a [[material]] name, "vacuum", or "rigid" (coupled runs)
   materials::Vec3 v = materials::Vec3::Zero();  ///< velocity [km/s]
   std::optional<Real> rho;         ///< density [g/cc]
   std::optional<Real> p;           ///< pressure [GPa] (fluids)
@@ -42,6 +42,8 @@ struct RiemannSide {
   materials::Vec3 Fp = materials::Vec3::Ones();  ///< diagonal of Fᵖ (solids)
   Real kappa = 0;                  ///< work hardening κ (solids)
   bool isVacuum() const { return material == "vacuum"; }
+  /// A rigid wall at rest (run.physics = "coupled" only).
+  bool isRigid() const { return material == "rigid"; }
 };
 
 /// A `[riemann]` problem.

@@ -256,3 +256,87 @@ TEST_CASE("coupled 1D: with the velocity correction of eqs. 50-52 the solid-flui
   INFO("L1(v) with the correction " << e);
   CHECK(e < 0.05 * 0.2 * 0.5);
 }
+
+namespace {
+
+/// A gas (γ = 1.4) at ρ = 1, P = 1 moving at u into a rigid wall at x0 (a face of the n
+/// cells of [0, 1]), to time t: the L1 error of ρ on [0, x0) against the exact mirror
+/// problem (the wall is its symmetry plane), and the ledger's residual.
+struct WallRun {
+  Real l1 = 0, residual = 0, wallImpulse = 0, exactImpulse = 0;
+};
+
+WallRun gasIntoWall(int n, Real u, Real x0, Real t) {
+  const ProblemDomain<1> dom(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {1.0 / n});
+  const BoxLayout<1> layout(dom, 32, 1);
+  const std::array<std::array<BCKind, 2>, 1> kinds{{{BCKind::Outflow, BCKind::Outflow}}};
+  materials::GasParams gp = materials::pbx9404LikeGas();
+  gp.Qdot0 = 0;
+  gp.gamma = 1.4;
+  auto fp = std::make_shared<const fluid::FluidPhysics>(std::make_shared<materials::ReactingIdealGas>(gp),
+                                                        fluid::FluidOptions{});
+  auto g = std::make_unique<GasPhase>(layout, fp, kinds);
+  GasPhase* gas = g.get();
+  std::array<CoupledPhase<1>, 2> phases;
+  phases[0] = {"gas", std::move(g), false};
+  phases[1] = {"rigid", nullptr, true};
+  CoupledLevel<1> level(layout, std::move(phases), kinds);
+  Real U[fluid::kNumCons], A[fluid::kNumCons];
+  const Real q[fluid::kNumPrim] = {1.0, u, 0, 0, 1.0 / 0.4, 1.0, 0};
+  fp->primToCons(q, U);
+  gas->absentConserved(A);
+  for (int l = 0; l < level.fractions().numLocal(); ++l) {
+    const View L = level.fractions()[l].view(), G = gas->U()[l].view();
+    forEachCell(level.fractions().validBox(l), [&](int i, int, int) {
+      const Real a = std::clamp(x0 * n - i, 0.0, 1.0);
+      L(i, 0, 0, 0) = a;
+      L(i, 0, 0, 1) = 1 - a;
+      for (int c = 0; c < fluid::kNumCons; ++c) G(i, 0, 0, c) = a > 0 ? U[c] : A[c];
+    });
+  }
+  const std::vector<Real> t0 = level.totals(0);
+  Real time = 0;
+  while (time < t * (1 - 1e-12)) {
+    const Real dt = std::min(level.stableDt(0.7), t - time);
+    level.advance(dt);
+    time += dt;
+  }
+  WallRun r;
+  const std::vector<Real> t1 = level.totals(0);
+  for (int c : {0, 1, 4})
+    r.residual = std::max(r.residual, std::fabs(t1[c] - (t0[c] - level.boundaryOutflow(0)[c] - level.interfaceOutflow(0)[c])) /
+                                          (std::fabs(t0[c]) + std::fabs(t0[0])));
+  r.wallImpulse = level.interfaceOutflow(0)[1];
+  const ref::MaterialSpec spec = testing::inertGasSpec(1.4);
+  const ref::PointState s = ref::gasState(spec.gas, 1.0, Vec3(u, 0, 0), 1.0);
+  const ref::RiemannSolution exact = ref::solveRiemann(spec, s, spec, ref::mirror(s), x0);
+  r.exactImpulse = -exact.interfaceStress() * t;  // P* t through the unit area of the wall
+  for (int l = 0; l < level.fractions().numLocal(); ++l) {
+    const ConstView G = gas->U()[l].constView();
+    forEachCell(level.fractions().validBox(l), [&](int i, int, int) {
+      const Real x = (i + 0.5) / n;
+      if (x < x0) r.l1 += std::fabs(G(i, 0, 0, 0) - exact.at(x, t).rho) / n;
+    });
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("coupled 1D: a gas against a rigid wall reflects as from its mirror image", "[coupling][coupled]") {
+  // The wall at rest (v_n = 0; the fractions do not move) is the symmetry plane of the
+  // gas and its mirror image: the reflected shock of the exact mirror problem. The gas's
+  // mass is kept (F^B carries none), its momentum changes by the wall's impulse (the
+  // ledger, to round-off), and ρ converges at first order (a shock and the wall).
+  const WallRun a = gasIntoWall(100, 0.5, 0.5, 0.2), b = gasIntoWall(200, 0.5, 0.5, 0.2);
+  INFO("L1(rho) " << a.l1 << " -> " << b.l1 << ", wall impulse " << a.wallImpulse << " " << b.wallImpulse
+                   << " (exact P* t = " << a.exactImpulse << ")");
+  CHECK(a.residual <= 1e-13);
+  CHECK(b.residual <= 1e-13);
+  CHECK(a.wallImpulse > 0);  // the gas pushes the wall (+x): it gives momentum
+  // The impulse is Σ Δt P* of the wall's interface problems, P* of the wall cell's state:
+  // the exact P* t to the error of that state (first order; measured below 1e-3).
+  CHECK(std::fabs(b.wallImpulse - b.exactImpulse) <= 0.01 * b.exactImpulse);
+  CHECK(b.l1 < 0.02);
+  CHECK(std::log2(a.l1 / b.l1) >= 0.7);
+}
