@@ -140,23 +140,9 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
           const Real rho = u(i, j, k, 0);
           const materials::Vec3 v = m->velocity(l, i, j, k);
           if (a > 0) {
-            if (m->kind() == coupling::SideKind::Solid) {
-              auto& sp = static_cast<coupling::PhysicsPhase<D, solid::SolidPhysics>&>(*m);
-              bool ok;
-              const materials::SolidState s = solid::detail::stateOf(u, i, j, k, ok);
-              const materials::Mat3 sigma = sp.physics().model().stress(s);
-              sxx = sigma(0, 0);
-              pressure = -sigma.trace() / 3;
-            } else {
-              auto& fp = static_cast<coupling::PhysicsPhase<D, fluid::FluidPhysics>&>(*m);
-              materials::FluidConserved c;
-              c.rho = rho;
-              c.mom = materials::Vec3(u(i, j, k, 1), u(i, j, k, 2), u(i, j, k, 3));
-              c.rhoE = u(i, j, k, 4);
-              c.rhoQ = u(i, j, k, 5);
-              pressure = materials::toPrimitive(fp.physics().eos(), c).p;
-              sxx = -pressure;
-            }
+            const materials::Mat3 sigma = m->stress(l, i, j, k);
+            sxx = sigma(0, 0);
+            pressure = -sigma.trace() / 3;
           }
           // The mixture (cell averages over both phases) and the phase's own fields.
           P(i, j, k, 2) += a * rho;
@@ -182,12 +168,14 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   io::RunLog log(out.path("run.log"), opts.echoLog);
   log.header(fmt::format("cesf coupled, dim {}, {} cells in {} boxes on {} ranks, phases {} | {} at x0 = {}", D,
                          sum.cells, layout.size(), sum.ranks, names[0], names[1], r.x0));
+  std::array<std::vector<std::string>, 2> componentNames;  // each phase's conserved components
   std::vector<std::string> totalNames;
   for (int ph = 0; ph < 2; ++ph) {
     if (!level.material(ph)) continue;
-    const std::vector<std::string> n =
-        level.material(ph)->kind() == coupling::SideKind::Solid ? solid::conservedNames() : fluid::conservedNames();
-    for (const std::string& c : n) totalNames.push_back(names[ph] + "." + c);
+    for (const std::string& c : level.material(ph)->kind() == coupling::SideKind::Solid ? solid::conservedNames()
+                                                                                        : fluid::conservedNames())
+      componentNames[ph].push_back(names[ph] + "." + c);
+    for (const std::string& c : componentNames[ph]) totalNames.push_back(c);
   }
   auto totals = [&] {
     std::vector<Real> t;
@@ -248,16 +236,15 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
                                      rep.unresolvedFB));
         for (int ph = 0; ph < 2; ++ph)
           for (std::size_t c = 0; c < rep.unplaced[ph].size(); ++c)
-            if (mpi::allMax(std::fabs(rep.unplaced[ph][c])) > 0)
-              throw RunError(fmt::format("phase {}: a mass deficit found no neighbour of its phase to receive it "
-                                         "(component {}): conservation would be lost",
-                                         names[ph], c));
+            if (rep.unplaced[ph][c] != 0)  // a level-wide sum: the same on every rank
+              throw RunError(fmt::format("a mass deficit of {} found no neighbour of its phase to receive it: "
+                                         "conservation would be lost",
+                                         componentNames[ph][c]));
       },
       [&](long step, Real t) {
         for (int ph = 0; ph < 2; ++ph)
           if (level.material(ph))
-            checkFinite(level.material(ph)->U(), std::vector<std::string>(level.material(ph)->nComp(), names[ph]), step,
-                        t);
+            checkFinite(level.material(ph)->U(), componentNames[ph], step, t);
         const Real r = residual();
         hResidual.push_back(r);
         minFraction = std::min(minFraction, smallestFraction());

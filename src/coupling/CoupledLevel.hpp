@@ -75,10 +75,13 @@ class MaterialPhase {
   virtual InterfaceSide side(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& n) const = 0;
   /// F^B (eq. 151) of the cell's phase with outward normal nOut (grid frame): the
   /// interface traction σ* nOut, the side's starred velocity v (grid), its amplitudes c
-  /// (solid) in the frame R, whose normal is ±nOut.
-  virtual void boundaryFlux(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& nOut,
-                            const materials::Vec3& tOut, const materials::Vec3& v, const materials::Vec3& c,
-                            Real* F) const = 0;
+  /// (solid) in the frame R, whose normal is ±nOut; `side` is the cell's side of the
+  /// problem (from `side`: a solid's acoustic decomposition, not computed again).
+  virtual void boundaryFlux(int l, int i, int j, int k, const InterfaceSide& side, const Mat3& R,
+                            const materials::Vec3& nOut, const materials::Vec3& tOut, const materials::Vec3& v,
+                            const materials::Vec3& c, Real* F) const = 0;
+  /// The Cauchy stress of a cell's state (a fluid's −P I).
+  virtual Mat3 stress(int l, int i, int j, int k) const = 0;
   /// The CTU fluxes of box l (eqs. 54–58) with the masks.
   virtual void computeFluxes(int l, const hydro::CellMasks& masks, Real dt, hydro::BoxFluxes<D>& F) = 0;
   /// The sources after the update (eq. 63, the solid's §6.2.3) on box l.
@@ -105,7 +108,7 @@ struct CoupledStepReport {
   long interfaceCells = 0;     ///< two-phase cells with a Riemann problem
   long separatedCells = 0;     ///< of those, sides that came apart
   long unresolvedFB = 0;       ///< cells with A^B ≠ 0 and no F^B to estimate from
-  std::array<std::vector<Real>, 2> unplaced;  ///< per phase, deficits with no receiver
+  std::array<std::vector<Real>, 2> unplaced;  ///< per phase, deficits with no receiver (level-wide sums)
   interface::VofStepStats vof;
 };
 

@@ -21,14 +21,6 @@ namespace cesf::coupling {
 
 namespace detail {
 
-/// The view of component c of a view, as a one-component view.
-template <class T>
-ArrayView<T> component(ArrayView<T> v, int c) {
-  v.p += c * v.sn;
-  v.ncomp = 1;
-  return v;
-}
-
 /// A copy of an FArray (box, components and values).
 template <int D>
 FArray<D> copyOf(const FArray<D>& a) {
@@ -91,7 +83,7 @@ void CoupledLevel<D>::extendPhases() {
     if (!m) continue;
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const Box<D>& vb = frac_.validBox(l);
-      extendStates<D>(vb, detail::component(frac_[l].constView(), a), m->U()[l].view(), cls_[a][l].view(),
+      extendStates<D>(vb, componentView(frac_[l].constView(), a), m->U()[l].view(), cls_[a][l].view(),
                       m->extension());
       m->afterExtension(l, vb, cls_[a][l].constView());
     }
@@ -111,6 +103,11 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   for (int a = 0; a < 2; ++a)
     if (phases_[a].material) fB_[a].setVal(0);
   long count = 0, sep = 0;
+  // Full and empty as eq. (27) counts them (within ε of 1 and 0), so that fractions a
+  // rounding away from 0 or 1 (an initial plane on a face) still see the face.
+  const Real eps = std::max(vof_.options().floor, Real(64) * std::numeric_limits<Real>::epsilon());
+  auto full = [&](Real x) { return x >= 1 - eps; };
+  auto empty = [&](Real x) { return x <= eps; };
   hydro::collectively([&] {
   for (int l = 0; l < frac_.numLocal(); ++l) {
     const ConstView L = frac_[l].constView(), P = planes[l].planes[0].constView();
@@ -121,11 +118,6 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
       // cell the tⁿ plane's; in a one-phase cell whose face is the interface (a face
       // neighbour holds only the other phase), the sum of the outward face normals toward
       // phase 1 — the cell's own and the other phase's extended state meet there.
-      // Full and empty as eq. (27) counts them (within ε of 1 and 0), so that fractions
-      // a rounding away from 0 or 1 (an initial plane on a face) still see the face.
-      const Real eps = std::max(vof_.options().floor, Real(64) * std::numeric_limits<Real>::epsilon());
-      auto full = [&](Real x) { return x >= 1 - eps; };
-      auto empty = [&](Real x) { return x <= eps; };
       materials::Vec3 n = materials::Vec3::Zero();
       const bool oneSided = full(l0) || empty(l0);
       if (!oneSided) {
@@ -146,18 +138,12 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
         const MaterialPhase<D>* m = phases_[a].material.get();
         return m ? m->side(l, i, j, k, R, n) : (phases_[a].rigid ? rigidSide(0) : vacuumSide());
       };
-      const InterfaceStar st = solveInterface(sideOf(0), sideOf(1), contact_);
+      const std::array<InterfaceSide, 2> side = {sideOf(0), sideOf(1)};
+      const InterfaceStar st = solveInterface(side[0], side[1], contact_);
       ++count;
       // Step 3. The interface velocity (eq. 153; separated sides: their mass-weighted mean).
-      materials::Vec3 v;
-      if (!st.separated) {
-        v = interfaceVelocity(st);
-      } else {
-        ++sep;
-        const Real m = st.rhoL + st.rhoR;
-        v = m > 0 ? materials::Vec3((st.rhoL * st.vL + st.rhoR * st.vR) / m) : materials::Vec3(0.5 * (st.vL + st.vR));
-      }
-      const materials::Vec3 vg = fromFrame(R, v);
+      sep += st.separated;
+      const materials::Vec3 vg = fromFrame(R, st.separated ? massWeightedVelocity(st) : interfaceVelocity(st));
       for (int c = 0; c < 3; ++c) {
         vi(i, j, k, c) = vg(c);
         nv(i, j, k, c) = n(c);
@@ -170,7 +156,8 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
         if (!m) continue;
         const Real sg = a == 0 ? 1 : -1;
         Real F[64];
-        m->boundaryFlux(l, i, j, k, R, sg * n, sg * t, fromFrame(R, a == 0 ? st.vL : st.vR), a == 0 ? st.cL : st.cR, F);
+        m->boundaryFlux(l, i, j, k, side[a], R, sg * n, sg * t, fromFrame(R, a == 0 ? st.vL : st.vR),
+                        a == 0 ? st.cL : st.cR, F);
         const View fb = fB_[a][l].view();
         for (int c = 0; c < m->nComp(); ++c) fb(i, j, k, c) = F[c];
       }
@@ -326,13 +313,17 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         continue;
       }
       // Step 5. The apertures (eqs. 42–47) from this phase's planes, and F^B (§6.2.2).
-      const FArray<D> p0 = a == 0 ? detail::copyOf(planes0[l].planes[0]) : detail::negatedPlanes(planes0[l].planes[0]);
-      const FArray<D> p1 = a == 0 ? detail::copyOf(planes1[l].planes[0]) : detail::negatedPlanes(planes1[l].planes[0]);
+      // Phase 0's planes as ELVIRA gave them, phase 1's the same planes seen from it.
+      FArray<D> neg0, neg1;
+      if (a == 1) {
+        neg0 = detail::negatedPlanes(planes0[l].planes[0]);
+        neg1 = detail::negatedPlanes(planes1[l].planes[0]);
+      }
       ApertureInputs<D> ai;
-      ai.planes0 = p0.view();
-      ai.planes1 = p1.view();
-      ai.frac0 = detail::component(frac0[l].constView(), a);
-      ai.frac1 = detail::component(frac_[l].constView(), a);
+      ai.planes0 = a == 0 ? planes0[l].planes[0].view() : neg0.view();
+      ai.planes1 = a == 0 ? planes1[l].planes[0].view() : neg1.view();
+      ai.frac0 = componentView(frac0[l].constView(), a);
+      ai.frac1 = componentView(frac_[l].constView(), a);
       ai.velocity0 = vField[l].constView();
       ai.dt = dt;
       ai.dx = dx;
@@ -406,16 +397,16 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     // Step 7b. Redistribution (eqs. 16–17) with the neighbours' deficits and weights.
     Uref.exchange();
     deficit.exchange();
-    rep.unplaced[a].assign(nc, 0.0);
+    std::vector<std::vector<Real>> lostByBox;
     std::vector<Real> absent(nc);
     m->absentConserved(absent.data());
     hydro::collectively([&] {
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const Box<D>& vb = U.validBox(l);
       std::vector<Real> lost(nc, 0.0);
-      redistribute<D>(vb, nc, detail::component(frac_[l].constView(), a), Uref[l].constView(), deficit[l].constView(),
+      redistribute<D>(vb, nc, componentView(frac_[l].constView(), a), Uref[l].constView(), deficit[l].constView(),
                       0, dx, U[l].view(), lost.data());
-      for (int c = 0; c < nc; ++c) rep.unplaced[a][c] += lost[c];
+      lostByBox.push_back(std::move(lost));
       // Cells the phase has left hold its absent state.
       const View u = U[l].view();
       const ConstView L1 = frac_[l].constView();
@@ -427,6 +418,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       m->sources(l, U0[l].view(), u, dt);
     }
     });
+    rep.unplaced[a] = mpi::orderedSum(ids, lostByBox, layout_.size(), nc);  // same boxes, same order as ids
   }
   rep.interfaceCells = interfaces_;
   rep.separatedCells = separated_;

@@ -38,7 +38,6 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
                   const std::array<Real, D>& dx, View U1, Real* unplaced) {
   Real V = 1;
   for (int d = 0; d < D; ++d) V *= dx[d];
-  const int rj = D > 1 ? 1 : 0, rk = D > 2 ? 1 : 0;
   auto weight = [&](int i, int j, int k) { return frac1(i, j, k) > 0 ? Uref(i, j, k, rhoComp) : Real(0); };
   // Step 1. W of eq. (17) on the cells grown by 1 (the neighbours whose deficits are gathered).
   const Box<D> g1 = grow(cells, 1);
@@ -46,9 +45,7 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
   const View w = W.view();
   forEachCell(g1, [&](int i, int j, int k) {
     Real s = 0;
-    for (int c = -rk; c <= rk; ++c)
-      for (int b = -rj; b <= rj; ++b)
-        for (int a = -1; a <= 1; ++a) s += frac1(i + a, j + b, k + c) * V * weight(i + a, j + b, k + c);
+    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) { s += frac1(a, b, c) * V * weight(a, b, c); });
     w(i, j, k) = s;
   });
   if (unplaced)
@@ -60,14 +57,12 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
     if (unplaced && !(w(i, j, k) > 0))
       for (int n = 0; n < ncomp; ++n) unplaced[n] += deficit(i, j, k, n);
     if (!(wc > 0)) return;
-    for (int c = -rk; c <= rk; ++c)
-      for (int b = -rj; b <= rj; ++b)
-        for (int a = -1; a <= 1; ++a) {
-          const Real Wl = w(i + a, j + b, k + c);
-          if (!(Wl > 0)) continue;
-          const Real s = wc / Wl;
-          for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) += s * deficit(i + a, j + b, k + c, n);
-        }
+    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) {
+      const Real Wl = w(a, b, c);
+      if (!(Wl > 0)) return;
+      const Real s = wc / Wl;
+      for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) += s * deficit(a, b, c, n);
+    });
   });
 }
 

@@ -11,28 +11,15 @@ namespace cesf::coupling {
 
 namespace {
 
-/// The offsets of the (2r+1)^D neighbourhood of a cell, in 3 components.
-template <int D>
-std::vector<std::array<int, 3>> neighbourhood(int r) {
-  std::vector<std::array<int, 3>> o;
-  const int rj = D > 1 ? r : 0, rk = D > 2 ? r : 0;
-  for (int k = -rk; k <= rk; ++k)
-    for (int j = -rj; j <= rj; ++j)
-      for (int i = -r; i <= r; ++i) o.push_back({i, j, k});
-  return o;
-}
-
-template <class T>
-bool holdsBox(const ArrayView<T>& v, const int lo[3], const int hi[3], int nc) {
-  return v.p != nullptr && v.ncomp >= nc && v.lo[0] <= lo[0] && v.hi[0] >= hi[0] && v.lo[1] <= lo[1] &&
-         v.hi[1] >= hi[1] && v.lo[2] <= lo[2] && v.hi[2] >= hi[2];
+/// The length of the vector group v of U at a cell.
+inline Real groupLength(ConstView U, int i, int j, int k, const std::array<int, 3>& v) {
+  return std::sqrt(U(i, j, k, v[0]) * U(i, j, k, v[0]) + U(i, j, k, v[1]) * U(i, j, k, v[1]) +
+                   U(i, j, k, v[2]) * U(i, j, k, v[2]));
 }
 
 template <int D, class T>
 void require(const ArrayView<T>& v, const Box<D>& b, int nc, const char* what) {
-  int lo[3], hi[3];
-  boxBounds3(b, lo, hi);
-  CESF_REQUIRE(holdsBox(v, lo, hi, nc), what);
+  CESF_REQUIRE(holdsBox(v, b, nc), what);
 }
 
 /// One averaging pass into the cells of `target` with class `into`: the weighted mean of
@@ -40,33 +27,26 @@ void require(const ArrayView<T>& v, const Box<D>& b, int nc, const char* what) {
 /// renormalization of the vector groups. Writes into U (the sources are never targets).
 template <int D, class W>
 void averagePass(const Box<D>& target, ConstView cls, int into, View U, const ExtensionSpec& spec, const W& weight) {
-  const auto nb = neighbourhood<D>(1);
   std::vector<Real> sum(spec.ncomp), len(spec.vectors.size());
   forEachCell(target, [&](int i, int j, int k) {
     if (int(cls(i, j, k)) != into) return;
     std::fill(sum.begin(), sum.end(), 0);
     std::fill(len.begin(), len.end(), 0);
     Real wsum = 0;
-    for (const auto& o : nb) {
-      const int a = i + o[0], b = j + o[1], c = k + o[2];
+    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) {
       const Real w = weight(a, b, c);
-      if (!(w > 0)) continue;
+      if (!(w > 0)) return;
       wsum += w;
       for (int n = 0; n < spec.ncomp; ++n) sum[n] += w * U(a, b, c, n);
-      for (std::size_t g = 0; g < spec.vectors.size(); ++g) {
-        const auto& v = spec.vectors[g];
-        len[g] += w * std::sqrt(U(a, b, c, v[0]) * U(a, b, c, v[0]) + U(a, b, c, v[1]) * U(a, b, c, v[1]) +
-                                U(a, b, c, v[2]) * U(a, b, c, v[2]));
-      }
-    }
+      for (std::size_t g = 0; g < spec.vectors.size(); ++g) len[g] += w * groupLength(U, a, b, c, spec.vectors[g]);
+    });
     // Eq. (48) or (49): the weighted mean.
     for (int n = 0; n < spec.ncomp; ++n) U(i, j, k, n) = sum[n] / wsum;
     if (!spec.pilliod) return;
     // Pilliod: each vector group rescaled to the mean of its neighbours' lengths.
     for (std::size_t g = 0; g < spec.vectors.size(); ++g) {
       const auto& v = spec.vectors[g];
-      const Real m = std::sqrt(U(i, j, k, v[0]) * U(i, j, k, v[0]) + U(i, j, k, v[1]) * U(i, j, k, v[1]) +
-                               U(i, j, k, v[2]) * U(i, j, k, v[2]));
+      const Real m = groupLength(U, i, j, k, v);
       if (!(m > 0)) continue;  // opposite vectors average to zero: no direction to rescale
       const Real s = (len[g] / wsum) / m;
       for (int c = 0; c < 3; ++c) U(i, j, k, v[c]) *= s;
@@ -100,7 +80,6 @@ void extendStates(const Box<D>& cells, ConstView frac, View U, View cls, const E
   require(frac, g2, 1, "extendStates: the fractions must cover the cells grown by 2");
   require(ConstView(U), g2, spec.ncomp, "extendStates: U must cover the cells grown by 2");
   require(ConstView(cls), g1, 1, "extendStates: the classes must cover the cells grown by 1");
-  const auto nb = neighbourhood<D>(1);
   auto present = [&](int i, int j, int k) { return frac(i, j, k) > 0; };
   // Step 1. The classes on the cells grown by 1: present, first border, second border.
   forEachCell(g1, [&](int i, int j, int k) {
@@ -109,20 +88,18 @@ void extendStates(const Box<D>& cells, ConstView frac, View U, View cls, const E
       return;
     }
     bool near = false;
-    for (const auto& o : nb) near = near || (frac.contains(i + o[0], j + o[1], k + o[2]) && present(i + o[0], j + o[1], k + o[2]));
+    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) { near = near || present(a, b, c); });
     cls(i, j, k) = near ? kExtended1 : kAbsent;
   });
   forEachCell(cells, [&](int i, int j, int k) {
     if (int(cls(i, j, k)) != kAbsent) return;
     bool near = false;
-    for (const auto& o : nb) near = near || int(cls(i + o[0], j + o[1], k + o[2])) == kExtended1;
+    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) { near = near || int(cls(a, b, c)) == kExtended1; });
     if (near) cls(i, j, k) = kExtended2;
   });
   // Step 2. Eq. (48) into the first border (on the cells grown by 1): weights V Λ of the
   // present neighbours (V uniform, so Λ).
-  averagePass(g1, ConstView(cls), kExtended1, U, spec, [&](int a, int b, int c) {
-    return frac.contains(a, b, c) ? frac(a, b, c) : Real(0);
-  });
+  averagePass(g1, ConstView(cls), kExtended1, U, spec, [&](int a, int b, int c) { return frac(a, b, c); });
   // Step 3. Eq. (49) into the second border (on the cells): equal weights of the
   // neighbours that hold data.
   averagePass(cells, ConstView(cls), kExtended2, U, spec, [&](int a, int b, int c) {
@@ -137,7 +114,6 @@ void correctExtendedVelocity(const Box<D>& cells, ConstView cls, ConstView dv, C
   const Box<D> g2 = grow(cells, 2);
   require(dv, g2, 3, "correctExtendedVelocity: dv must cover the cells grown by 2");
   require(hasInterface, g2, 1, "correctExtendedVelocity: hasInterface must cover the cells grown by 2");
-  const auto nb1 = neighbourhood<D>(1), nb2 = neighbourhood<D>(2);
   forEachCell(cells, [&](int i, int j, int k) {
     const int c = int(cls(i, j, k));
     if (c != kExtended1 && c != kExtended2) return;
@@ -145,16 +121,15 @@ void correctExtendedVelocity(const Box<D>& cells, ConstView cls, ConstView dv, C
     // (27 neighbours for the first border, 125 for the second).
     Real sx = 0, sy = 0, sz = 0, sl = 0;
     int count = 0;
-    for (const auto& o : (c == kExtended1 ? nb1 : nb2)) {
-      const int a = i + o[0], b = j + o[1], e = k + o[2];
-      if (!(hasInterface(a, b, e) > 0)) continue;
+    forNeighbours<D>(i, j, k, c == kExtended1 ? 1 : 2, [&](int a, int b, int e) {
+      if (!(hasInterface(a, b, e) > 0)) return;
       const Real x = dv(a, b, e, 0), y = dv(a, b, e, 1), z = dv(a, b, e, 2);
       sx += x;
       sy += y;
       sz += z;
       sl += std::sqrt(x * x + y * y + z * z);
       ++count;
-    }
+    });
     if (count == 0) return;
     const Real m = std::sqrt(sx * sx + sy * sy + sz * sz) / count;
     if (!(m > 0)) return;

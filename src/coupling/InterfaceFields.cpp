@@ -8,15 +8,6 @@ namespace cesf::coupling {
 
 namespace {
 
-/// Runs f(a, b, c) over the (2r+1)^D neighbourhood of (i, j, k).
-template <int D, class F>
-void forNeighbours(int i, int j, int k, int r, F&& f) {
-  const int rj = D > 1 ? r : 0, rk = D > 2 ? r : 0;
-  for (int c = -rk; c <= rk; ++c)
-    for (int b = -rj; b <= rj; ++b)
-      for (int a = -r; a <= r; ++a) f(i + a, j + b, k + c);
-}
-
 bool extended(int c) { return c == kExtended1 || c == kExtended2; }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "coupling/CoupledLevel.hpp"
 #include "coupling/Extension.hpp"
 #include "coupling/InterfaceFrame.hpp"
+#include "materials/FluidState.hpp"
 #include "fluid/FluidPhysics.hpp"
 #include "fluid/FluidPhysicsImpl.hpp"
 #include "hydro/LevelIntegratorImpl.hpp"
@@ -104,19 +105,34 @@ class PhysicsPhase final : public MaterialPhase<D> {
     }
   }
 
-  void boundaryFlux(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& nOut,
-                    const materials::Vec3& tOut, const materials::Vec3& v, const materials::Vec3& c,
-                    Real* F) const override {
+  void boundaryFlux(int l, int i, int j, int k, const InterfaceSide& side, const Mat3& R,
+                    const materials::Vec3& nOut, const materials::Vec3& tOut, const materials::Vec3& v,
+                    const materials::Vec3& c, Real* F) const override {
     if constexpr (kSolid) {
-      // The starred g of eq. (140) in the frame, back to the grid (eq. 149).
+      // The starred g of eq. (140) in the frame (with the side's X_ac, already in it),
+      // back to the grid (eq. 149).
       bool ok;
       const materials::SolidState s = solid::detail::stateOf(U_[l].view(), i, j, k, ok);
-      const materials::Vec3 n = R.row(0).transpose();
-      const materials::AcousticModes m = phys_->model().acousticModes(s, n);
-      const Mat3 gStar = tensorFromFrame(R, starredG(toFrame(R, s.g), R * m.vectors, c));
+      const Mat3 gStar = tensorFromFrame(R, starredG(toFrame(R, s.g), side.X, c));
       solidBoundaryFlux(nOut, tOut, v, gStar, F);
     } else {
+      (void)l, (void)i, (void)j, (void)k, (void)side, (void)R, (void)c;
       fluidBoundaryFlux(nOut, -nOut.dot(tOut), v, F);
+    }
+  }
+
+  Mat3 stress(int l, int i, int j, int k) const override {
+    const ConstView u = U_[l].view();
+    if constexpr (kSolid) {
+      bool ok;
+      return phys_->model().stress(solid::detail::stateOf(u, i, j, k, ok));
+    } else {
+      materials::FluidConserved c;
+      c.rho = u(i, j, k, fluid::URHO);
+      c.mom = materials::Vec3(u(i, j, k, fluid::UMX), u(i, j, k, fluid::UMY), u(i, j, k, fluid::UMZ));
+      c.rhoE = u(i, j, k, fluid::UENER);
+      c.rhoQ = u(i, j, k, fluid::URHOQ);
+      return -materials::toPrimitive(phys_->eos(), c).p * Mat3::Identity();
     }
   }
 

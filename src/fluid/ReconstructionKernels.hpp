@@ -70,10 +70,14 @@ inline void slopeRow(const Real* __restrict ql, const Real* __restrict q0, const
 /// The face values of eq. (66) between cells a (low side) and b (high side) with
 /// limited slopes sa, sb: f = q_a + ½(q_b − q_a) − ⅙(δq_b − δq_a). Unlimited, this
 /// is the fourth-order interpolant (67).
+inline Real faceValue(Real qa, Real qb, Real sa, Real sb) {
+  constexpr Real sixth = Real(1) / 6;
+  return qa + Real(0.5) * (qb - qa) - sixth * (sb - sa);
+}
+/// faceValue over a row.
 inline void faceRow(const Real* __restrict qa, const Real* __restrict qb, const Real* __restrict sa,
                     const Real* __restrict sb, Real* __restrict f, int n) {
-  constexpr Real sixth = Real(1) / 6;
-  for (int i = 0; i < n; ++i) f[i] = qa[i] + Real(0.5) * (qb[i] - qa[i]) - sixth * (sb[i] - sa[i]);
+  for (int i = 0; i < n; ++i) f[i] = faceValue(qa[i], qb[i], sa[i], sb[i]);
 }
 
 /// The limited parabola edges of one cell from its face values fa = q_{i−½},

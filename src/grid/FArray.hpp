@@ -106,6 +106,22 @@ inline void boxBounds3(const Box<D>& b, int lo[3], int hi[3]) {
   }
 }
 
+/// True when view v holds every point of `b` with at least nc components.
+template <int D, typename T>
+inline bool holdsBox(const ArrayView<T>& v, const Box<D>& b, int nc) {
+  int lo[3], hi[3];
+  boxBounds3(b, lo, hi);
+  return v.p != nullptr && v.ncomp >= nc && v.contains(lo[0], lo[1], lo[2]) && v.contains(hi[0], hi[1], hi[2]);
+}
+
+/// Component c of a view as a one-component view of the same points.
+template <typename T>
+inline ArrayView<T> componentView(ArrayView<T> v, int c) {
+  v.p += c * v.sn;
+  v.ncomp = 1;
+  return v;
+}
+
 /// Calls f(i, j, k) for every point of `b`, i innermost (unit stride).
 template <int D, typename F>
 inline void forEachCell(const Box<D>& b, F&& f) {
@@ -115,6 +131,16 @@ inline void forEachCell(const Box<D>& b, F&& f) {
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j)
       for (int i = lo[0]; i <= hi[0]; ++i) f(i, j, k);
+}
+
+/// Calls f(a, b, c) for every point of the (2r+1)^D neighbourhood of (i, j, k), the
+/// point itself included (directions ≥ D stay at their index).
+template <int D, typename F>
+inline void forNeighbours(int i, int j, int k, int r, F&& f) {
+  const int rj = D > 1 ? r : 0, rk = D > 2 ? r : 0;
+  for (int c = -rk; c <= rk; ++c)
+    for (int b = -rj; b <= rj; ++b)
+      for (int a = -r; a <= r; ++a) f(i + a, j + b, k + c);
 }
 
 /// Field data: `ncomp` components on the points of a box (cells or faces).

@@ -125,12 +125,11 @@ inline void tracePPM(Real dtdx, const Gather& gather, const Real* q0, const Soli
     }
   } else {
     // The limited slopes (eqs. 64–65) of c−1, c, c+1, the face values (66), eq. (69).
-    constexpr Real sixth = Real(1) / 6;
     for (int c = 0; c < kNumPrim; ++c) {
       Real sl[3];
       for (int m = 0; m < 3; ++m) sl[m] = vanLeer(qs[m + 1][c] - qs[m][c], qs[m + 2][c] - qs[m + 1][c]);
-      const Real fl = qs[1][c] + Real(0.5) * (qs[2][c] - qs[1][c]) - sixth * (sl[1] - sl[0]);
-      const Real fh = qs[2][c] + Real(0.5) * (qs[3][c] - qs[2][c]) - sixth * (sl[2] - sl[1]);
+      const Real fl = faceValue(qs[1][c], qs[2][c], sl[0], sl[1]);
+      const Real fh = faceValue(qs[2][c], qs[3][c], sl[1], sl[2]);
       parabolaEdges(q0[c], fl, fh, chi, A[c], B[c]);
     }
   }

@@ -40,35 +40,27 @@ add_test(NAME docs_deck_reference_current
   COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DDOC=${CMAKE_SOURCE_DIR}/docs/deck-reference.md
           -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_deck_reference.cmake)
 
-# A whole run, serial and on two ranks: the outputs exist, the summary is complete,
-# and the two runs' final plotfiles hold the same values bit for bit.
-add_test(NAME cli_run_outputs
-  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-          -DPYTHON=/usr/bin/python3 -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/test-runs
-          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
-set_tests_properties(cli_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
-  ENVIRONMENT "${CESF_MPIEXEC_ENV}")
+# A whole run, serial, with small boxes and on two ranks (check_run.cmake): the outputs
+# exist, the summary is complete, and the final plotfiles hold the same values bit for
+# bit. Extra arguments: -DDECK=... -DCELLS=... -DTEND=... for another deck.
+function(cesf_run_outputs_test name work)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+            -DPYTHON=/usr/bin/python3 -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/${work} ${ARGN}
+            -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
+  set_tests_properties(${name} PROPERTIES PROCESSORS 2 TIMEOUT 300 ENVIRONMENT "${CESF_MPIEXEC_ENV}")
+endfunction()
 
-# The same for the solid: the oblique shear wave beyond yield (plastic flow, the curl
-# correction with its ghost exchange, the constraint measures) is bitwise the same on 1
-# and 2 ranks and for 8- and 16-cell boxes.
-add_test(NAME cli_solid_run_outputs
-  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-          -DPYTHON=/usr/bin/python3 -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/test-runs-solid
-          -DDECK=${CMAKE_SOURCE_DIR}/verification/solid-hard/shear-oblique-2d.toml -DCELLS=[16,16] -DTEND=0.5
-          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
-set_tests_properties(cli_solid_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
-  ENVIRONMENT "${CESF_MPIEXEC_ENV}")
-
-# The coupled run (Table II, inert, copper and gas as two phases): bitwise the same on 1
-# and 2 ranks and for 8- and 16-cell boxes, with the interface crossing box boundaries.
-add_test(NAME cli_coupled_run_outputs
-  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-          -DPYTHON=/usr/bin/python3 -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/test-runs-coupled
-          -DDECK=${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml -DCELLS=[100] -DTEND=5.0
-          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_run.cmake)
-set_tests_properties(cli_coupled_run_outputs PROPERTIES PROCESSORS 2 TIMEOUT 300
-  ENVIRONMENT "${CESF_MPIEXEC_ENV}")
+# The default scene (2D advection).
+cesf_run_outputs_test(cli_run_outputs test-runs)
+# The solid: the oblique shear wave beyond yield (plastic flow, the curl correction with
+# its ghost exchange, the constraint measures).
+cesf_run_outputs_test(cli_solid_run_outputs test-runs-solid
+  -DDECK=${CMAKE_SOURCE_DIR}/verification/solid-hard/shear-oblique-2d.toml -DCELLS=[16,16] -DTEND=0.5)
+# The coupled run (Table II, inert, copper and gas as two phases), the interface crossing
+# box boundaries.
+cesf_run_outputs_test(cli_coupled_run_outputs test-runs-coupled
+  -DDECK=${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml -DCELLS=[100] -DTEND=5.0)
 
 # Mirror invariance of the coupled run: Table II (inert) with the copper on the left and,
 # mirrored, on the right gives mirror images. Not bitwise (the frames of eq. 123 for ±x,

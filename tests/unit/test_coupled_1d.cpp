@@ -69,7 +69,6 @@ struct Problem {
   }
 
   void fill() {
-    const auto gp = materials::pbx9404LikeGas();
     Real ucu[solid::kNumCons], ugas[fluid::kNumCons], absentCu[solid::kNumCons], absentGas[fluid::kNumCons];
     solid::storeConserved(materials::toConserved(ref::toSolidState(left)), ucu);
     copper->absentConserved(absentCu);
@@ -120,6 +119,23 @@ struct Problem {
       });
     }
     return v;
+  }
+
+  /// The ledger of the copper and the gas, phase by phase, for ρ, ρv_x, ρE (components 0,
+  /// 1, 4 of both layouts): each phase's totals changed by what left through the ends and
+  /// what it gave through the interface, to round-off of the sums; the interface parts
+  /// cancel between the phases. c0, g0: the totals before the run.
+  void checkLedger(const std::vector<Real>& c0, const std::vector<Real>& g0) const {
+    const std::vector<Real> c1 = level->totals(0), g1 = level->totals(1);
+    const std::vector<Real>&co = level->boundaryOutflow(0), &go = level->boundaryOutflow(1);
+    const std::vector<Real>&cx = level->interfaceOutflow(0), &gx = level->interfaceOutflow(1);
+    for (int c : {0, 1, 4}) {
+      const Real scale = std::fabs(c0[c]) + std::fabs(g0[c]) + std::fabs(cx[c]) + std::fabs(co[c]) + std::fabs(go[c]);
+      INFO("component " << c << ": copper gave " << cx[c] << ", gas gave " << gx[c]);
+      CHECK(std::fabs(c1[c] - (c0[c] - co[c] - cx[c])) <= 1e-12 * scale);
+      CHECK(std::fabs(g1[c] - (g0[c] - go[c] - gx[c])) <= 1e-12 * scale);
+      CHECK(std::fabs(cx[c] + gx[c]) <= 1e-12 * scale);
+    }
   }
 
   /// L1 error of the copper's velocity over the cells it occupies (weighted by Λ), against
@@ -197,16 +213,9 @@ TEST_CASE("coupled 1D: copper striking an inert gas conserves the totals and fol
     INFO("momentum " << mom0 << " -> " << mom1 << ", energy " << en0 << " -> " << en1);
     CHECK(std::fabs(mom1 - mom0) <= 1e-12 * std::fabs(mom0));
     CHECK(std::fabs(en1 - en0) <= 1e-12 * std::fabs(en0));
-    // The ledger phase by phase: each phase's change is what left through the ends and
-    // what it gave through the interface; the interface parts cancel between the phases.
-    const std::vector<Real> cx = p.level->interfaceOutflow(0), gx = p.level->interfaceOutflow(1);
-    for (int c : {0, 1, 4}) {  // ρ, ρv_x, ρE in both layouts
-      const Real scale = std::fabs(c0[c]) + std::fabs(g0[c]) + std::fabs(cx[c]) + std::fabs(co[c]) + std::fabs(go[c]);
-      INFO("component " << c << ": copper gave " << cx[c] << ", gas gave " << gx[c]);
-      CHECK(std::fabs(c1[c] - (c0[c] - co[c] - cx[c])) <= 1e-12 * scale);
-      CHECK(std::fabs(g1[c] - (g0[c] - go[c] - gx[c])) <= 1e-12 * scale);
-      CHECK(std::fabs(cx[c] + gx[c]) <= 1e-12 * scale);
-    }
+    // The ledger phase by phase.
+    p.checkLedger(c0, g0);
+    const std::vector<Real>& cx = p.level->interfaceOutflow(0);
     CHECK(cx[0] == 0);
     CHECK(std::fabs(cx[1]) > 0);  // the gas pushed back on the copper
     err[k] = p.copperVelocityError(exact, t);
@@ -246,12 +255,7 @@ TEST_CASE("coupled 1D: with the velocity correction of eqs. 50-52 the solid-flui
   Problem p(200, 32, false, cu, gs, 0.5, false, true);
   const std::vector<Real> c0 = p.level->totals(0), g0 = p.level->totals(1);
   p.run(0.05);
-  const std::vector<Real> c1 = p.level->totals(0), g1 = p.level->totals(1);
-  for (int c : {0, 1, 4}) {
-    const Real scale = std::fabs(c0[c]) + std::fabs(g0[c]) + std::fabs(p.level->interfaceOutflow(0)[c]);
-    CHECK(std::fabs(c1[c] - (c0[c] - p.level->boundaryOutflow(0)[c] - p.level->interfaceOutflow(0)[c])) <= 1e-12 * scale);
-    CHECK(std::fabs(g1[c] - (g0[c] - p.level->boundaryOutflow(1)[c] - p.level->interfaceOutflow(1)[c])) <= 1e-12 * scale);
-  }
+  p.checkLedger(c0, g0);
   const Real e = p.copperVelocityError(exact, 0.05);
   INFO("L1(v) with the correction " << e);
   CHECK(e < 0.05 * 0.2 * 0.5);

@@ -49,8 +49,8 @@ Real edgeError(int n, bool cs) {
     } else {
       Real sl[3];
       for (int m = 0; m < 3; ++m) sl[m] = vanLeer(q5[m + 1] - q5[m], q5[m + 2] - q5[m + 1]);
-      fa = q5[1] + 0.5 * (q5[2] - q5[1]) - (sl[1] - sl[0]) / 6;
-      fb = q5[2] + 0.5 * (q5[3] - q5[2]) - (sl[2] - sl[1]) / 6;
+      fa = faceValue(q5[1], q5[2], sl[0], sl[1]);
+      fb = faceValue(q5[2], q5[3], sl[1], sl[2]);
       parabolaEdges(q5[2], fa, fb, 1.0, a, b);
     }
     err = std::max({err, std::fabs(a - s.face[i]), std::fabs(b - s.face[(i + 1) % n])});

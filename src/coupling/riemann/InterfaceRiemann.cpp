@@ -131,7 +131,8 @@ struct NormalSolve {
   bool separated = false;
 };
 
-/// Step 2. The root P* of g(P) = v*_L(P) − v*_R(P) (strictly decreasing) above `pmin`:
+/// Step 2. The root P* of g(P) = v*_L(P) − v*_R(P) (strictly decreasing) above `pmin` (a
+/// fluid's floor: this solve always has a fluid side):
 /// Newton from the acoustic estimate, kept inside a bracket (bisection when a step
 /// leaves it). separated when g(pmin) < 0: even at the floor the left side moves slower
 /// than the right, so they come apart.
@@ -146,13 +147,10 @@ NormalSolve solveNormal(const NormalCurve& l, const NormalCurve& r, Real pmin, R
   };
   NormalSolve out;
   Real dg;
-  if (std::isfinite(pmin)) {
-    const Real g0 = g(pmin, dg);
-    if (g0 < 0) {
-      out.separated = true;
-      out.P = pmin;
-      return out;
-    }
+  if (g(pmin, dg) < 0) {
+    out.separated = true;
+    out.P = pmin;
+    return out;
   }
   // The acoustic estimate (linearized sides; a wall is infinitely stiff).
   const Real zl = l.impedance(), zr = r.impedance();
@@ -167,7 +165,7 @@ NormalSolve solveNormal(const NormalCurve& l, const NormalCurve& r, Real pmin, R
   else
     P = (zr * l.pressure() + zl * r.pressure() + zl * zr * (vl0 - vr0)) / (zl + zr);
   Real lo = pmin, hi = std::numeric_limits<Real>::infinity();
-  if (!(P > lo)) P = std::isfinite(lo) ? lo + 1e-3 * scale : P;
+  if (!(P > lo)) P = lo + 1e-3 * scale;
   for (int it = 1; it <= kInterfaceMaxIterations; ++it) {
     const Real gv = g(P, dg);
     if (gv > 0) lo = P; else hi = P;
@@ -185,7 +183,7 @@ NormalSolve solveNormal(const NormalCurve& l, const NormalCurve& r, Real pmin, R
     }
     if (!(Pn > lo && Pn < hi)) {
       // Outside the bracket: bisect, or step up by the scale while no upper end is known.
-      Pn = std::isfinite(hi) ? 0.5 * ((std::isfinite(lo) ? lo : hi - scale) + hi) : P + std::max(scale, std::fabs(P));
+      Pn = std::isfinite(hi) ? 0.5 * (lo + hi) : P + std::max(scale, std::fabs(P));
     }
     P = Pn;
   }
@@ -270,14 +268,17 @@ InterfaceSide rigidSide(Real w) {
   return x;
 }
 
+Vec3 massWeightedVelocity(const InterfaceStar& s) {
+  const Real m = s.rhoL + s.rhoR;
+  return m > 0 ? Vec3((s.rhoL * s.vL + s.rhoR * s.vR) / m) : Vec3(0.5 * (s.vL + s.vR));
+}
+
 Vec3 interfaceVelocity(const InterfaceStar& s) {
   if (s.separated)
     throw LogicError("interfaceVelocity: the sides have separated; each front moves with its own side's velocity");
   // Eq. (153a): the normal component is single valued; the tangential ones are averaged
-  // with the starred densities. A gas released into vacuum expands to zero density (ρ* =
-  // 0 on both sides): the two sides' velocities are then the material's, equal weights.
-  const Real m = s.rhoL + s.rhoR;
-  const Vec3 avg = m > 0 ? Vec3((s.rhoL * s.vL + s.rhoR * s.vR) / m) : Vec3(0.5 * (s.vL + s.vR));
+  // with the starred densities.
+  const Vec3 avg = massWeightedVelocity(s);
   return Vec3(s.vn, avg(1), avg(2));
 }
 

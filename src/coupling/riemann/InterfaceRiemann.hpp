@@ -125,6 +125,12 @@ InterfaceStar solveInterface(const InterfaceSide& L, const InterfaceSide& R,
 /// separated: each then has its own front, moving with vL and vR.
 Vec3 interfaceVelocity(const InterfaceStar& s);
 
+/// The two sides' star velocities averaged with their starred densities (equal weights
+/// when both are 0: a gas expanded to zero density into vacuum, whose vL and vR are then
+/// both the gas's). Its tangential part is eq. (153a)'s; for separated sides, the
+/// coupled step moves the cell's interface with all of it.
+Vec3 massWeightedVelocity(const InterfaceStar& s);
+
 /// A side in words, for diagnoses.
 std::string describe(const InterfaceSide& s);
 
