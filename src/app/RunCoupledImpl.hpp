@@ -82,12 +82,14 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
                                                      detail::coupledPhase<D>(deck, r.right, layout, kinds, U0[1])};
   std::array<std::string, 2> names = {phases[0].name, phases[1].name};
   if (names[0] == names[1]) names[1] += "_right";  // one material on both sides: two phases
-  interface::VofOptions vo;
-  vo.floor = deck.getReal("coupled.vof_floor");
-  const coupling::SolidContact contact =
-      deck.getString("coupled.contact") == "slip" ? coupling::SolidContact::Slip : coupling::SolidContact::Stick;
-  coupling::CoupledLevel<D> level(layout, std::move(phases), kinds, vo, contact,
-                                  deck.getBool("coupled.velocity_correction"));
+  coupling::CoupledOptions co;
+  co.vof.floor = deck.getReal("coupled.vof_floor");
+  co.contact = deck.getString("coupled.contact") == "slip" ? coupling::SolidContact::Slip : coupling::SolidContact::Stick;
+  co.velocityCorrection = deck.getBool("coupled.velocity_correction");
+  co.interfaceVelocity = deck.getString("coupled.interface_velocity") == "cells" ? coupling::InterfaceVelocityRule::Cells
+                                                                                 : coupling::InterfaceVelocityRule::Neighbourhood;
+  const interface::VofOptions& vo = co.vof;
+  coupling::CoupledLevel<D> level(layout, std::move(phases), kinds, co);
 
   // Step 2. Initial data: the plane x = x0, exact cut fractions; each phase's state where
   // it is, its absent state elsewhere.

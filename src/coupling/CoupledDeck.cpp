@@ -24,6 +24,14 @@ void registerCoupledKeys(io::Schema& s) {
                                                  "(50)-(52): their velocity moved toward the interface's normal velocity "
                                                  "(off by default: docs/method.md)")
             .byDefault(false));
+  c.add(KeySpec::string("interface_velocity",
+                         "where the interface problems' velocity (eq. 153) enters the field that moves the fractions: "
+                         "neighbourhood (the interface cells and their face neighbours, where the star state has matter "
+                         "on each material side: eq. 28 then gives an interface cell's faces that velocity alone) or "
+                         "cells (the interface cells only, their faces averaged with the neighbours' material "
+                         "velocities by eq. 28; docs/method.md)")
+            .byDefault(std::string("neighbourhood"))
+            .oneOf({"neighbourhood", "cells"}));
   io::addPhysicsSection(s, "coupled");
   s.addRule({"coupled-riemann", "run.physics = \"coupled\" needs a [riemann] section (its two sides are the phases)",
              [](io::RuleContext& ctx) {

@@ -10,6 +10,7 @@
 ///   contact = "stick"     # two solids: "stick" (eq. 132) or "slip" (eq. 131)
 ///   vof_floor = 1e-7      # ε of eq. (27)
 ///   velocity_correction = false  # eqs. (50)–(52) on the extended states
+///   interface_velocity = "neighbourhood"  # or "cells": where eq. (153) enters (CoupledLevel.hpp)
 /// \endcode
 /// The phases' schemes are their defaults (the fluid's PPM with the Colella–Glaz solver,
 /// the solid's characteristic PLM with its stick solver and corrections).

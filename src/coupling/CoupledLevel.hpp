@@ -22,8 +22,9 @@
 ///     cells; optional and off by default: the paper reports it for "certain stiff
 ///     modeling experiments", not for its examples, and here it gains nothing on Table II
 ///     and breaks the release of a gas into vacuum, docs/method.md);
-///  4. the interface velocity field (eqs. 152–153, extended into vacuum), averaged to the
-///     faces (eq. 28); the fractions advanced (eqs. 24–27) and the tⁿ⁺¹ planes;
+///  4. the interface velocity field (eqs. 152–153 in the interface cells and their
+///     neighbourhood, InterfaceVelocityRule; extended into vacuum), averaged to the faces
+///     (eq. 28); the fractions advanced (eqs. 24–27) and the tⁿ⁺¹ planes;
 ///  5. each phase's space–time apertures and A^B (eqs. 42–47), F^B estimated where A^B ≠ 0
 ///     but no interface was solved (§6.2.2);
 ///  6. each material phase's face fluxes by its own CTU solver on its present and
@@ -112,15 +113,36 @@ struct CoupledStepReport {
   interface::VofStepStats vof;
 };
 
+/// Where the interface problems' velocity (eq. 153) enters the interface velocity field
+/// of §5.3.4 (`coupled.interface_velocity`).
+enum class InterfaceVelocityRule {
+  /// In the interface cells and their face neighbours (eq. 153 "in the neighborhood of the
+  /// material interface"), where the star state has matter on each material side and the
+  /// sides hold together; eq. 28 then gives every face of an interface cell the interface
+  /// problems' velocity. At a gas's front into vacuum (starred density 0: the tail of a
+  /// fan whose velocity varies up to the front) and where sides separated, as Cells.
+  Neighbourhood,
+  /// In the interface cells only; their faces average it with the neighbours' material
+  /// velocities (eq. 28 on eqs. 152–153 as printed).
+  Cells,
+};
+
+/// The options of a coupled level (the deck's `[coupled]`).
+struct CoupledOptions {
+  interface::VofOptions vof{};                 ///< the fractions' advection (floor ε of eq. 27)
+  SolidContact contact = SolidContact::Stick;  ///< two solids: eq. (132) or (131)
+  bool velocityCorrection = false;             ///< eqs. (50)–(52) on the extended states
+  InterfaceVelocityRule interfaceVelocity = InterfaceVelocityRule::Neighbourhood;
+};
+
 /// Two phases on one layout and their coupled step (see the file comment).
 template <int D>
 class CoupledLevel {
  public:
   /// `phases` (two, at least one material) on `layout`; `kinds` the physical boundary
-  /// kinds (for the fractions and the velocity fields); `contact` for two solids.
+  /// kinds (for the fractions and the velocity fields).
   CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhase<D>, 2> phases,
-               const std::array<std::array<BCKind, 2>, D>& kinds, interface::VofOptions vof = {},
-               SolidContact contact = SolidContact::Stick, bool velocityCorrection = false);
+               const std::array<std::array<BCKind, 2>, D>& kinds, CoupledOptions options = {});
 
   /// Λ of the two phases (components 0, 1).
   LevelData<D>& fractions() { return frac_; }
@@ -152,13 +174,13 @@ class CoupledLevel {
   std::array<CoupledPhase<D>, 2> phases_;
   PhysBC<D> scalarBC_, vectorBC_, oneBC_;
   interface::VofAdvection<D> vof_;
-  SolidContact contact_;
-  bool velocityCorrection_;
+  CoupledOptions options_;
   LevelData<D> frac_;
   std::array<LevelData<D>, 2> cls_;      ///< extension classes per phase
   LevelData<D> vInterface_;              ///< eq. 153 where solved (3 components)
   LevelData<D> normal_;                  ///< the interface normal (out of phase 0) where solved
   LevelData<D> hasStar_;                 ///< 1 where an interface problem was solved
+  LevelData<D> spreads_;                 ///< 1 where its velocity also fills the face neighbours
   std::array<LevelData<D>, 2> fB_;       ///< F^B per material phase where solved
   std::array<std::vector<Real>, 2> outflow_, exchange_;
   long separated_ = 0, interfaces_ = 0;

@@ -46,16 +46,14 @@ inline std::vector<Parity> velocityParities() { return {Parity::vector(0), Parit
 
 template <int D>
 CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhase<D>, 2> phases,
-                              const std::array<std::array<BCKind, 2>, D>& kinds, interface::VofOptions vof,
-                              SolidContact contact, bool velocityCorrection)
+                              const std::array<std::array<BCKind, 2>, D>& kinds, CoupledOptions options)
     : layout_(layout),
       phases_(std::move(phases)),
       scalarBC_(kinds, std::vector<Parity>(2, Parity::scalar())),
       vectorBC_(kinds, detail::velocityParities()),
       oneBC_(kinds, std::vector<Parity>(1, Parity::scalar())),
-      vof_(scalarBC_, vof),
-      contact_(contact),
-      velocityCorrection_(velocityCorrection) {
+      vof_(scalarBC_, options.vof),
+      options_(options) {
   if (!phases_[0].material && !phases_[1].material)
     throw InputError("coupled level: at least one of the two phases must be a material, not vacuum");
   int clsGhost = 2;
@@ -70,9 +68,12 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhas
       exchange_[a].assign(phases_[a].material->nComp(), 0.0);
     }
   }
-  vInterface_ = LevelData<D>(layout, 3, 2);
+  // Three ghosts: the interface velocity field reads the stars of the neighbours of the
+  // cells it fills (InterfaceFields.hpp).
+  vInterface_ = LevelData<D>(layout, 3, 3);
   normal_ = LevelData<D>(layout, 3, 2);
-  hasStar_ = LevelData<D>(layout, 1, 2);
+  hasStar_ = LevelData<D>(layout, 1, 3);
+  spreads_ = LevelData<D>(layout, 1, 3);
 }
 
 template <int D>
@@ -100,6 +101,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   vInterface_.setVal(0);
   normal_.setVal(0);
   hasStar_.setVal(0);
+  spreads_.setVal(0);
   for (int a = 0; a < 2; ++a)
     if (phases_[a].material) fB_[a].setVal(0);
   long count = 0, sep = 0;
@@ -111,7 +113,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   hydro::collectively([&] {
   for (int l = 0; l < frac_.numLocal(); ++l) {
     const ConstView L = frac_[l].constView(), P = planes[l].planes[0].constView();
-    const View vi = vInterface_[l].view(), hs = hasStar_[l].view(), nv = normal_[l].view();
+    const View vi = vInterface_[l].view(), hs = hasStar_[l].view(), nv = normal_[l].view(), sp = spreads_[l].view();
     forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
       const Real l0 = L(i, j, k, 0);
       // Step 1. The normal out of phase 0 and the frame of eq. (125): in a two-phase
@@ -139,7 +141,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
         return m ? m->side(l, i, j, k, R, n) : (phases_[a].rigid ? rigidSide(0) : vacuumSide());
       };
       const std::array<InterfaceSide, 2> side = {sideOf(0), sideOf(1)};
-      const InterfaceStar st = solveInterface(side[0], side[1], contact_);
+      const InterfaceStar st = solveInterface(side[0], side[1], options_.contact);
       ++count;
       // Step 3. The interface velocity (eq. 153; separated sides: their mass-weighted mean).
       sep += st.separated;
@@ -149,6 +151,10 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
         nv(i, j, k, c) = n(c);
       }
       hs(i, j, k) = 1;
+      // The neighbourhood rule where the star state has matter on each material side and
+      // the sides hold together (InterfaceVelocityRule).
+      const bool dense = (!phases_[0].material || st.rhoL > 0) && (!phases_[1].material || st.rhoR > 0);
+      sp(i, j, k) = options_.interfaceVelocity == InterfaceVelocityRule::Neighbourhood && dense && !st.separated;
       // Step 4. Each material side's F^B (eq. 151) with the normal out of its phase.
       const materials::Vec3 t = tractionFromFrame(R, st.t);
       for (int a = 0; a < 2; ++a) {
@@ -172,6 +178,8 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   vectorBC_.fill(normal_);
   hasStar_.exchange();
   oneBC_.fill(hasStar_);
+  spreads_.exchange();
+  oneBC_.fill(spreads_);
   for (int a = 0; a < 2; ++a)
     if (phases_[a].material) fB_[a].exchange();
 }
@@ -244,7 +252,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   // Step 3. The tⁿ planes; the interface problems of the two-phase cells (§5.3).
   const auto planes0 = vof_.planesOfLevel(frac_, 1);
   solveInterfaces(planes0);
-  if (velocityCorrection_) correctExtendedVelocities();
+  if (options_.velocityCorrection) correctExtendedVelocities();
   // Step 4. The interface velocity field (eqs. 152–153, extended into vacuum), its face
   // averages (eq. 28), the fractions at tⁿ⁺¹ (eqs. 24–27) and their planes.
   LevelData<D> vField(layout_, 3, 2);
@@ -267,7 +275,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         for (int c = 0; c < 3; ++c) VM(i, j, k, c) = v(c) / w;  // eq. 152 (one material: its own)
     });
     interfaceVelocityField<D>(frac_.validBox(l), mf.view(), hasStar_[l].constView(), vInterface_[l].constView(),
-                              vm.view(), vField[l].view());
+                              spreads_[l].constView(), vm.view(), vField[l].view());
   }
   vField.exchange();
   vectorBC_.fill(vField);

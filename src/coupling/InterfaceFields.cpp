@@ -26,15 +26,27 @@ void phaseMasks(const Box<D>& region, ConstView cls, int reach, View present, Vi
 
 template <int D>
 void interfaceVelocityField(const Box<D>& cells, ConstView materialFrac, ConstView hasStar, ConstView vStar,
-                            ConstView vMaterial, View out) {
-  // Step 1. Eqs. (153b) and (152) where a material is; the rest is filled by Step 2.
+                            ConstView spreads, ConstView vMaterial, View out) {
+  // Step 1. Eq. (153b) where solved, its neighbourhood, and eq. (152) where a material
+  // is; the rest is filled by Step 2.
   const Box<D> g2 = grow(cells, 2);
   FArray<D> cls(g2, 1, 0.0), frac(g2, 1, 0.0), v(g2, 3, 0.0);
   const View V = v.view(), L = frac.view();
   forEachCell(g2, [&](int i, int j, int k) {
     const bool star = hasStar(i, j, k) > 0, mat = materialFrac(i, j, k) > 0;
-    L(i, j, k) = star ? Real(1) : materialFrac(i, j, k);  // a solved interface counts as data
-    for (int c = 0; c < 3; ++c) V(i, j, k, c) = star ? vStar(i, j, k, c) : (mat ? vMaterial(i, j, k, c) : Real(0));
+    int near = 0;
+    Real sum[3] = {0, 0, 0};
+    if (!star)
+      for (int d = 0; d < D; ++d)
+        for (int s = -1; s <= 1; s += 2) {
+          const int a = i + s * (d == 0), b = j + s * (d == 1), e = k + s * (d == 2);
+          if (!(hasStar(a, b, e) > 0 && spreads(a, b, e) > 0)) continue;
+          ++near;
+          for (int c = 0; c < 3; ++c) sum[c] += vStar(a, b, e, c);
+        }
+    L(i, j, k) = (star || near > 0) ? Real(1) : materialFrac(i, j, k);  // a solved interface counts as data
+    for (int c = 0; c < 3; ++c)
+      V(i, j, k, c) = star ? vStar(i, j, k, c) : near > 0 ? sum[c] / near : (mat ? vMaterial(i, j, k, c) : Real(0));
   });
   // Step 2. The extension of §4.1 into the cells where only vacuum is (Pilliod: the
   // velocity is a vector).
@@ -72,7 +84,8 @@ long estimateMissingBoundaryFlux(const Box<D>& cells, int ncomp, ConstView AB, V
 
 #define CESF_INSTANTIATE_FIELDS(D)                                                                            \
   template void phaseMasks<D>(const Box<D>&, ConstView, int, View, View);                                     \
-  template void interfaceVelocityField<D>(const Box<D>&, ConstView, ConstView, ConstView, ConstView, View); \
+  template void interfaceVelocityField<D>(const Box<D>&, ConstView, ConstView, ConstView, ConstView, ConstView, \
+                                          View);                                                             \
   template long estimateMissingBoundaryFlux<D>(const Box<D>&, int, ConstView, View, View);
 CESF_INSTANTIATE_FIELDS(1)
 CESF_INSTANTIATE_FIELDS(2)

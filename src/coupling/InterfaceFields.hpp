@@ -24,15 +24,19 @@ template <int D>
 void phaseMasks(const Box<D>& region, ConstView cls, int reach, View present, View firstOrder);
 
 /// The interface velocity field (3 components) on `cells`: vStar where hasStar > 0 (eq.
-/// 153b, the interface Riemann problems' velocity in the grid frame), the material
-/// velocity vMaterial where a material occupies the cell (materialFrac > 0, eq. 152), and
-/// elsewhere, within two cells of those, the extension of eqs. (48)–(49) with Pilliod's
-/// averaging (weights materialFrac; §5.3.4: vacuum has no material velocity). 0 beyond.
-/// Reads the inputs on `cells` grown by 2; writes `out` on `cells` grown by 1 (the
-/// extension's first pass).
+/// 153b, the interface Riemann problems' velocity in the grid frame); in a cell without
+/// one whose face neighbours include stars that spread (spreads > 0), the mean of those
+/// stars' vStar ("the neighborhood of the material interface" of §5.3.4: so that eq. 28
+/// gives every face of an interface cell the interface problems' velocity alone, not
+/// half of a neighbour's material velocity); the material velocity vMaterial where a
+/// material occupies the cell (materialFrac > 0, eq. 152); and elsewhere, within two
+/// cells of those, the extension of eqs. (48)–(49) with Pilliod's averaging (weights
+/// materialFrac; §5.3.4: vacuum has no material velocity). 0 beyond. Reads materialFrac
+/// and vMaterial on `cells` grown by 2, hasStar, vStar and spreads grown by 3; writes
+/// `out` on `cells` grown by 1 (the extension's first pass).
 template <int D>
 void interfaceVelocityField(const Box<D>& cells, ConstView materialFrac, ConstView hasStar, ConstView vStar,
-                            ConstView vMaterial, View out);
+                            ConstView spreads, ConstView vMaterial, View out);
 
 /// §6.2.2: in the cells of `cells` with A^B ≠ 0 and no computed F^B (hasFB = 0), F^B is
 /// the mean of the computed F^B of the 3^D neighbours (which must cover `cells` grown by

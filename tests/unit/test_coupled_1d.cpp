@@ -41,7 +41,7 @@ struct Problem {
   bool mirrored;  ///< copper on the right of 1 − x0, the states mirrored (x → 1 − x)
 
   Problem(int n_, int maxBox, bool vac, const ref::PointState& l, const ref::PointState& r, Real x0_,
-          bool mirror = false, bool velocityCorrection = false)
+          bool mirror = false, CoupledOptions options = {})
       : n(n_), domain(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {1.0 / n}),
         layout(domain, maxBox, 1), left(mirror ? ref::mirror(l) : l), right(mirror ? ref::mirror(r) : r), vacuum(vac),
         x0(x0_), mirrored(mirror) {
@@ -63,8 +63,7 @@ struct Problem {
     } else {
       phases[1] = {"vacuum", nullptr};
     }
-    level = std::make_unique<CoupledLevel<1>>(layout, std::move(phases), kinds, interface::VofOptions{},
-                                              SolidContact::Stick, velocityCorrection);
+    level = std::make_unique<CoupledLevel<1>>(layout, std::move(phases), kinds, options);
     fill();
   }
 
@@ -136,6 +135,18 @@ struct Problem {
       CHECK(std::fabs(g1[c] - (g0[c] - go[c] - gx[c])) <= 1e-12 * scale);
       CHECK(std::fabs(cx[c] + gx[c]) <= 1e-12 * scale);
     }
+  }
+
+  /// The tracked interface's position: x0 plus the copper's volume change (its volume
+  /// Σ Λ V, and what entered through x = 0 at the copper's inflow velocity is not
+  /// counted: the position is that of the copper's right end, Σ Λ Δx from x = 0).
+  Real interfacePosition() const {
+    Real vol = 0;
+    for (int l = 0; l < level->fractions().numLocal(); ++l) {
+      const ConstView L = level->fractions()[l].constView();
+      forEachCell(level->fractions().validBox(l), [&](int i, int, int) { vol += L(i, 0, 0, 0); });
+    }
+    return mirrored ? 1 - vol / n : vol / n;
   }
 
   /// L1 error of the copper's velocity over the cells it occupies (weighted by Λ), against
@@ -252,7 +263,9 @@ TEST_CASE("coupled 1D: with the velocity correction of eqs. 50-52 the solid-flui
   const ref::PointState cu = testing::copperAt(1.0, Vec3(0.2, 0, 0));
   const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
   const ref::RiemannSolution exact = ref::solveRiemann(testing::copperSpec(), cu, g, gs, 0.5);
-  Problem p(200, 32, false, cu, gs, 0.5, false, true);
+  CoupledOptions withCorrection;
+  withCorrection.velocityCorrection = true;
+  Problem p(200, 32, false, cu, gs, 0.5, false, withCorrection);
   const std::vector<Real> c0 = p.level->totals(0), g0 = p.level->totals(1);
   p.run(0.05);
   p.checkLedger(c0, g0);
@@ -268,6 +281,8 @@ namespace {
 /// problem (the wall is its symmetry plane), and the ledger's residual.
 struct WallRun {
   Real l1 = 0, residual = 0, wallImpulse = 0, exactImpulse = 0;
+  int steps = 0;
+  Real smallestFraction = 1;  ///< the gas's smallest nonzero fraction after any step
 };
 
 WallRun gasIntoWall(int n, Real u, Real x0, Real t) {
@@ -300,12 +315,19 @@ WallRun gasIntoWall(int n, Real u, Real x0, Real t) {
   }
   const std::vector<Real> t0 = level.totals(0);
   Real time = 0;
+  WallRun r;
   while (time < t * (1 - 1e-12)) {
     const Real dt = std::min(level.stableDt(0.7), t - time);
     level.advance(dt);
     time += dt;
+    ++r.steps;
+    for (int l = 0; l < level.fractions().numLocal(); ++l) {
+      const ConstView L = level.fractions()[l].constView();
+      forEachCell(level.fractions().validBox(l), [&](int i, int, int) {
+        if (L(i, 0, 0, 0) > 0) r.smallestFraction = std::min(r.smallestFraction, L(i, 0, 0, 0));
+      });
+    }
   }
-  WallRun r;
   const std::vector<Real> t1 = level.totals(0);
   for (int c : {0, 1, 4})
     r.residual = std::max(r.residual, std::fabs(t1[c] - (t0[c] - level.boundaryOutflow(0)[c] - level.interfaceOutflow(0)[c])) /
@@ -343,4 +365,57 @@ TEST_CASE("coupled 1D: a gas against a rigid wall reflects as from its mirror im
   CHECK(std::fabs(b.wallImpulse - b.exactImpulse) <= 0.01 * b.exactImpulse);
   CHECK(b.l1 < 0.02);
   CHECK(std::log2(a.l1 / b.l1) >= 0.7);
+}
+
+TEST_CASE("coupled 1D: a wall 2e-7 of a cell off a face: the tiny cell limits neither the step nor conservation",
+          "[coupling][coupled]") {
+  // The wall does not move, so the cut cell stays for the whole run: 2e-7 of gas in the
+  // cell beyond the face (x0 just above it), or 2e-7 of wall in the gas's last cell (just
+  // below), both above the 1e-7 floor of eq. (27). The step of §5.4 ignores fractional
+  // occupancy and the redistribution places the tiny cell's deficits in its neighbours,
+  // so the runs take the steps of the aligned one and keep its ledger to round-off. The
+  // discrete path differs (a two-phase cell with its own interface problem instead of an
+  // interface on a face), which changes the constant of the first-order error, not its
+  // size: L1(ρ) against the exact mirror problem within 25 % of the aligned run's
+  // (measured 4.5 % lower and equal), the wall's impulse within 1 % of P* t as for the
+  // aligned run.
+  const int n = 100;
+  const WallRun aligned = gasIntoWall(n, 0.5, 0.5, 0.2);
+  for (Real shift : {2e-7, -2e-7}) {
+    const WallRun r = gasIntoWall(n, 0.5, 0.5 + shift / n, 0.2);
+    INFO("shift " << shift << " cells: steps " << r.steps << " (aligned " << aligned.steps << "), smallest fraction "
+                  << r.smallestFraction << ", residual " << r.residual << ", L1(rho) " << r.l1 << " (aligned "
+                  << aligned.l1 << ")");
+    CHECK(r.steps == aligned.steps);
+    CHECK(r.residual <= 1e-13);
+    CHECK(r.smallestFraction <= (shift > 0 ? 2.0000001e-7 : 1 - 1.9999999e-7));
+    CHECK(r.l1 <= 1.25 * aligned.l1);
+    CHECK(std::fabs(r.wallImpulse - r.exactImpulse) <= 0.01 * r.exactImpulse);
+  }
+}
+
+TEST_CASE("coupled 1D: the tracked interface moves with the interface problem's velocity", "[coupling][coupled]") {
+  // Table II's states (copper at 2 km/s into the inert gas at rest) on [0, 1] mm to
+  // t = 0.1 µs: the oracle's interface moves u* t = 0.173 mm, 17–69 cells. Its start-up
+  // (the first steps' interface problems see the initial jump) puts the tracked one a
+  // fraction of a cell behind (measured 0.020, 0.022, 0.027 Δx); a bias δ of its velocity
+  // would add δ t / Δx cells, growing with n. Bound: 0.1 Δx, i.e. δ < 2.5e-3 km/s at
+  // 400 cells, and the distance shrinking with the cells. (With InterfaceVelocityRule::
+  // Cells: 0.067, 0.065, 0.061 Δx here; on Table II itself its lag grows to 2.8 cells at
+  // 6400 cells, verification/solid-fluid/README.md.)
+  const ref::MaterialSpec g = inertGasSpec();
+  const ref::PointState cu = testing::copperAt(1.0, Vec3(2.0, 0, 0));
+  const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 1e-4);
+  const ref::RiemannSolution exact = ref::solveRiemann(testing::copperSpec(), cu, g, gs, 0.5);
+  const Real t = 0.1, xi = 0.5 + exact.interfaceVelocity() * t;
+  Real previous = 1;
+  for (int n : {100, 200, 400}) {
+    Problem p(n, 64, false, cu, gs, 0.5);
+    p.run(t);
+    const Real lag = xi - p.interfacePosition();
+    INFO("n " << n << ": the tracked interface " << lag * n << " cells behind the oracle's");
+    CHECK(std::fabs(lag) * n <= 0.1);
+    CHECK(std::fabs(lag) < previous);
+    previous = std::fabs(lag);
+  }
 }

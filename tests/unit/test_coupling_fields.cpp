@@ -30,8 +30,9 @@ TEST_CASE("coupled fields: the interface velocity is extended into vacuum (§5.3
   // Solid on cells ≤ 5 moving at 0.1, its interface in cell 5 moving at 0.3 (eq. 153),
   // vacuum beyond: the two vacuum cells next to it carry 0.3, so eq. 28 gives the face
   // between cells 5 and 6 the interface's velocity.
-  const Box<1> cells(IntVect<1>::zero(), IntVect<1>::uniform(11)), data = grow(cells, 2);
+  const Box<1> cells(IntVect<1>::zero(), IntVect<1>::uniform(11)), data = grow(cells, 3);
   FArray<1> mf(data, 1, 0.0), has(data, 1, 0.0), vs(data, 3, 0.0), vm(data, 3, 0.0), out(grow(cells, 1), 3, -1.0);
+  FArray<1> spreads(data, 1, 0.0);
   forEachCell(data, [&](int i, int, int) {
     if (i <= 5) {
       mf.view()(i, 0, 0) = i == 5 ? 0.4 : 1.0;
@@ -40,13 +41,39 @@ TEST_CASE("coupled fields: the interface velocity is extended into vacuum (§5.3
   });
   has.view()(5, 0, 0) = 1;
   vs.view()(5, 0, 0, 0) = 0.3;
-  interfaceVelocityField<1>(cells, mf.view(), has.view(), vs.view(), vm.view(), out.view());
-  CHECK(out.view()(4, 0, 0, 0) == 0.1);  // eq. 152: the material velocity
-  CHECK(out.view()(5, 0, 0, 0) == 0.3);  // eq. 153
-  CHECK(out.view()(6, 0, 0, 0) == Approx(0.3).epsilon(1e-15));
-  CHECK(out.view()(7, 0, 0, 0) == Approx(0.3).epsilon(1e-15));
-  CHECK(out.view()(8, 0, 0, 0) == 0);  // beyond the two-cell border
-  CHECK(0.5 * (out.view()(5, 0, 0, 0) + out.view()(6, 0, 0, 0)) == Approx(0.3).epsilon(1e-15));
+  const View o = out.view();
+  SECTION("the interface cells alone (InterfaceVelocityRule::Cells)") {
+    interfaceVelocityField<1>(cells, mf.view(), has.view(), vs.view(), spreads.view(), vm.view(), out.view());
+    CHECK(o(4, 0, 0, 0) == 0.1);  // eq. 152: the material velocity
+    CHECK(o(5, 0, 0, 0) == 0.3);  // eq. 153
+    CHECK(o(6, 0, 0, 0) == Approx(0.3).epsilon(1e-15));
+    CHECK(o(7, 0, 0, 0) == Approx(0.3).epsilon(1e-15));
+    CHECK(o(8, 0, 0, 0) == 0);  // beyond the two-cell border
+    CHECK(0.5 * (o(5, 0, 0, 0) + o(6, 0, 0, 0)) == Approx(0.3).epsilon(1e-15));
+    CHECK(0.5 * (o(4, 0, 0, 0) + o(5, 0, 0, 0)) == Approx(0.2).epsilon(1e-15));  // eq. 28: half the material's
+  }
+  SECTION("and their face neighbours (InterfaceVelocityRule::Neighbourhood)") {
+    spreads.view()(5, 0, 0) = 1;
+    interfaceVelocityField<1>(cells, mf.view(), has.view(), vs.view(), spreads.view(), vm.view(), out.view());
+    CHECK(o(3, 0, 0, 0) == 0.1);  // two cells away: the material velocity
+    CHECK(o(4, 0, 0, 0) == 0.3);  // a face neighbour: the interface's
+    CHECK(o(6, 0, 0, 0) == 0.3);
+    CHECK(o(7, 0, 0, 0) == Approx(0.3).epsilon(1e-15));  // the two-cell border beyond cell 6
+    CHECK(o(8, 0, 0, 0) == Approx(0.3).epsilon(1e-15));
+    CHECK(o(9, 0, 0, 0) == 0);
+    // Eq. 28: both faces of the interface cell move with the interface.
+    CHECK(0.5 * (o(4, 0, 0, 0) + o(5, 0, 0, 0)) == 0.3);
+    CHECK(0.5 * (o(5, 0, 0, 0) + o(6, 0, 0, 0)) == 0.3);
+  }
+  SECTION("a cell between two interface cells takes their mean") {
+    spreads.view()(5, 0, 0) = 1;
+    has.view()(3, 0, 0) = 1;
+    spreads.view()(3, 0, 0) = 1;
+    vs.view()(3, 0, 0, 0) = 0.5;
+    interfaceVelocityField<1>(cells, mf.view(), has.view(), vs.view(), spreads.view(), vm.view(), out.view());
+    CHECK(o(4, 0, 0, 0) == Approx(0.4).epsilon(1e-15));
+    CHECK(o(2, 0, 0, 0) == 0.5);
+  }
 }
 
 TEST_CASE("coupled fields: a missing F^B is the mean of the neighbours' (§6.2.2)", "[coupling]") {
