@@ -16,6 +16,7 @@ solid::SolidOptions solidOptions(const io::Deck& deck) {
   o.flattening.Z1 = deck.getReal("solid.flattening_z1");
   o.detgRelaxation = deck.getReal("solid.detg_relaxation");
   o.traceSource = deck.getBool("solid.trace_source");
+  o.plasticShockMinmod = deck.getString("solid.plastic_shock_limiter") == "minmod";
   return o;
 }
 

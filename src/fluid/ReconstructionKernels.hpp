@@ -56,6 +56,13 @@ inline Real vanLeer(Real dl, Real dr) {
   return s * vmax(Real(0), vmin(std::fabs(dc), 2 * vmin(s * dl, s * dr)));
 }
 
+/// The minmod slope of the one-sided differences: the one of smaller magnitude, and 0
+/// where dl dr <= 0. The least compressive of the TVD slopes (half of vanLeer's bound).
+inline Real minmod(Real dl, Real dr) {
+  const Real s = std::copysign(Real(1), dl);
+  return s * vmax(Real(0), vmin(s * dl, s * dr));
+}
+
 /// s[i] = chi[i] * vanLeer(q0[i] − ql[i], qh[i] − q0[i]) for i in [0, n): the limited
 /// slopes of a row from the rows of its low and high neighbours (chi = nullptr: 1).
 inline void slopeRow(const Real* __restrict ql, const Real* __restrict q0, const Real* __restrict qh,

@@ -97,6 +97,12 @@ void registerSolidKeys(io::Schema& s) {
             .in(NumRange::closed(0, 1.0 / 6.0)));
   f.add(KeySpec::boolean("trace_source", "the half-step plastic source +dt/2 s in the traced states (eq. 136)")
             .byDefault(true));
+  f.add(KeySpec::string("plastic_shock_limiter",
+                         "plm: the acoustic waves' slope limiter in cells that flowed plastically in the last step "
+                         "and are compressed (a plastic shock): minmod, or mc as elsewhere (mc holds the elastic "
+                         "precursor on the plastic shock where its Courant number is small: docs/method.md)")
+            .byDefault(std::string("minmod"))
+            .oneOf({"minmod", "mc"}));
 
   auto init = TableSpec::make("The initial state of the solid.");
   init->setDiscriminator("kind", "kind of initial data");

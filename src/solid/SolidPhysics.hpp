@@ -30,7 +30,7 @@ namespace cesf::solid {
 /// The solid's reconstructions, all traced in the characteristic variables of eq. (138).
 enum class SolidReconstruction {
   Godunov,  ///< piecewise constant (first order)
-  PLM,      ///< piecewise linear, MC-limited characteristic slopes, tracing of eq. (86)
+  PLM,      ///< piecewise linear, MC-limited characteristic slopes (minmod at plastic shocks), tracing of eq. (86)
   PPM,      ///< piecewise parabolic (eqs. 66–73), tracing of eqs. (89)–(90)
   PPMCS     ///< PPM with the extremum-preserving limiter of Colella & Sekora (2008)
 };
@@ -55,6 +55,14 @@ struct SolidOptions {
   /// g ← g·(1 + ω((ρ/(ρ₀ det g))^{1/3} − 1)); 1 rescales fully, 0 leaves g alone.
   Real detgRelaxation = 1.0;
   bool traceSource = true;  ///< the half-step plastic source +Δt/2·s in the tracing (eq. 136)
+  /// PLM: the acoustic waves' slopes by minmod, not MC, in a cell that flowed plastically
+  /// in the last step and is compressed along the direction (v_d(i+1) < v_d(i−1)): a
+  /// plastic shock. The elastic tangent of eq. (138) sees the precursor and the plastic
+  /// shock behind it as one acoustic wave, and MC's steepening of that wave (∝ 1 − |ν|)
+  /// holds the precursor on the shock where the Courant number of its family is small:
+  /// copper at 2 km/s on Table II loses its precursor altogether, while the same problem
+  /// in the frame of the shocked copper has it (docs/method.md, "Plastic shocks").
+  bool plasticShockMinmod = true;
 };
 
 /// Aux layout (see the file comment).

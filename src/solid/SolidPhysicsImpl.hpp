@@ -223,7 +223,8 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       gather(-1, ql);
       gather(1, qh);
       // Step 2. Characteristic slopes (eq. 138): α of the one-sided differences, limited
-      // wave by wave (the MC limiter of the fluid's PLM) and by χ.
+      // wave by wave (the MC limiter of the fluid's PLM; minmod for the acoustic waves at
+      // a plastic shock) and by χ.
       const SolidWaves w = detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn);
       Real dl[kNumPrim], dr[kNumPrim], al[kNumWaves], ar[kNumWaves], lam[kNumWaves];
       for (int c = 0; c < kNumPrim; ++c) {
@@ -234,12 +235,19 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       amplitudes(w, dr, ar);
       eigenvalues(w, lam);
       const Real x = chi(i, j, k);
+      // A plastic shock (SolidOptions::plasticShockMinmod): the cell flowed plastically
+      // in the last step (a carried rate) and is compressed along d.
+      bool plasticShock = false;
+      if (opt_.plasticShockMinmod && carried.p && qh[QU + d] < ql[QU + d])
+        for (int c = 0; c < kNumSolidCarried; ++c) plasticShock = plasticShock || carried(i, j, k, c) != 0;
       // Step 3. Eq. (86): the waves that reach each face from the cell centre within
       // the half step, α_ν(½ − λ_ν Δt/2Δx) at the high face for λ_ν ≥ 0, and
       // −α_ν(½ + λ_ν Δt/2Δx) at the low face for λ_ν ≤ 0.
       Real am[kNumWaves], ap[kNumWaves];
       for (int v = 0; v < kNumWaves; ++v) {
-        const Real sl = x * fluid::recon::vanLeer(al[v], ar[v]);
+        const bool acoustic = v >= kNumZeroWaves;
+        const Real sl = x * (plasticShock && acoustic ? fluid::recon::minmod(al[v], ar[v])
+                                                      : fluid::recon::vanLeer(al[v], ar[v]));
         const Real nu = lam[v] * dtdx;
         ap[v] = lam[v] >= 0 ? sl * (0.5 - 0.5 * nu) : 0;
         am[v] = lam[v] <= 0 ? -sl * (0.5 + 0.5 * nu) : 0;

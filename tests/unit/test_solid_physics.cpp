@@ -34,6 +34,26 @@ void conserved(const ref::PointState& s, Real* U) {
   storeConserved(materials::toConserved(ref::toSolidState(s)), U);
 }
 
+/// U = uL on the cells whose centre lies left of xs (cells of size h from 0), uR on the rest.
+void fillTwoStates(LevelData<1>& U, const Real* uL, const Real* uR, Real xs, Real h) {
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const View w = U[l].view();
+    forEachCell(U.validBox(l), [&](int i, int, int) {
+      for (int c = 0; c < kNumCons; ++c) w(i, 0, 0, c) = (i + 0.5) * h < xs ? uL[c] : uR[c];
+    });
+  }
+}
+
+/// Advances U to time t at CFL 0.5.
+void advanceTo(hydro::LevelIntegrator<1, SolidPhysics>& integ, LevelData<1>& U, Real t) {
+  Real time = 0;
+  while (time < t - 1e-14 * t) {
+    const Real dt = std::min(integ.stableDt(U, 0.5), t - time);
+    integ.advance(U, dt);
+    time += dt;
+  }
+}
+
 struct BarRun {
   std::vector<Real> v;  ///< cell velocities at the end
   Real l1 = 0;          ///< Σ|v − v_exact| Δx against the oracle's point values at cell centres
@@ -55,21 +75,10 @@ BarRun runBar(int n, Real u, Real t, SolidReconstruction rec) {
   Real uL[kNumCons], uR[kNumCons];
   conserved(copperMoving(u), uL);
   conserved(copperMoving(-u), uR);
-  for (int l = 0; l < U.numLocal(); ++l) {
-    const View w = U[l].view();
-    forEachCell(U.validBox(l), [&](int i, int, int) {
-      const Real x = (i + 0.5) / n;
-      for (int c = 0; c < kNumCons; ++c) w(i, 0, 0, c) = x < 0.5 ? uL[c] : uR[c];
-    });
-  }
+  fillTwoStates(U, uL, uR, 0.5, 1.0 / n);
   BarRun r;
   r.before = integ.totals(U);
-  Real time = 0;
-  while (time < t - 1e-14 * t) {
-    const Real dt = std::min(integ.stableDt(U, 0.5), t - time);
-    integ.advance(U, dt);
-    time += dt;
-  }
+  advanceTo(integ, U, t);
   r.after = integ.totals(U);
   const ref::MaterialSpec cu = copperSpec();
   const ref::RiemannSolution impact = ref::solveRiemann(cu, copperMoving(u), cu, copperMoving(-u), 0.5);
@@ -452,18 +461,8 @@ ShearRun runShear(int n, Real w, Real t, Real c) {
   Real uL[kNumCons], uR[kNumCons];
   conserved(testing::copperAt(1.0, Vec3(0, w, 0)), uL);
   conserved(testing::copperAt(1.0, Vec3(0, -w, 0)), uR);
-  for (int l = 0; l < U.numLocal(); ++l) {
-    const View v = U[l].view();
-    forEachCell(U.validBox(l), [&](int i, int, int) {
-      for (int m = 0; m < kNumCons; ++m) v(i, 0, 0, m) = (i + 0.5) / n < 0.5 ? uL[m] : uR[m];
-    });
-  }
-  Real time = 0;
-  while (time < t - 1e-14 * t) {
-    const Real dt = std::min(integ.stableDt(U, 0.5), t - time);
-    integ.advance(U, dt);
-    time += dt;
-  }
+  fillTwoStates(U, uL, uR, 0.5, 1.0 / n);
+  advanceTo(integ, U, t);
   // The closed form (linear elasticity, σ_xy = G ∂u_y/∂x): shear waves at ±c from each
   // interface; between them the invariants σ ∓ ρ₀c v_y of the two families give
   // v_y* = 0 and σ_xy* = −ρ₀ c w at x = ½ (and +ρ₀ c w at 0 ≡ 1).
@@ -512,4 +511,83 @@ TEST_CASE("solid 1D: a linearized shear Riemann problem against its closed form"
   // linearization (the model's G(ρ) and the O(w²) longitudinal coupling): 1e-3 relative.
   CHECK(std::fabs(b.vStar) <= 1e-12 * w);
   CHECK(b.sigmaStar == Approx(-s0.rho * c * w).epsilon(1e-3));
+}
+
+namespace {
+
+/// Copper on [0, 200] mm (outflow ends), v0 + Δ left of 100 mm and v0 − Δ right of it,
+/// to time t at CFL 0.5 (PLM); the cell velocities minus v0 and the cell centres, in the
+/// frame moving with v0 (x − v0 t).
+struct FrameRun {
+  std::vector<Real> x, v;
+};
+
+FrameRun runInFrame(int n, Real v0, Real du, Real t, bool minmodAtPlasticShocks) {
+  const Real L = 200;
+  const ProblemDomain<1> dom(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {L / n});
+  const BoxLayout<1> layout(dom, 64, 1);
+  std::array<std::array<BCKind, 2>, 1> k{{{BCKind::Outflow, BCKind::Outflow}}};
+  const PhysBC<1> bc(k, SolidPhysics::parities());
+  SolidOptions o;
+  o.plasticShockMinmod = minmodAtPlasticShocks;
+  const SolidPhysics phys(std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid()), o);
+  hydro::LevelIntegrator<1, SolidPhysics> integ(phys, bc);
+  LevelData<1> U(layout, kNumCons, SolidPhysics::kGhost);
+  Real uL[kNumCons], uR[kNumCons];
+  conserved(copperMoving(v0 + du), uL);
+  conserved(copperMoving(v0 - du), uR);
+  fillTwoStates(U, uL, uR, L / 2, L / n);
+  advanceTo(integ, U, t);
+  FrameRun r;
+  for (int l = 0; l < U.numLocal(); ++l) {
+    const ConstView w = U[l].constView();
+    forEachCell(U.validBox(l), [&](int i, int, int) {
+      r.x.push_back((i + 0.5) * L / n - v0 * t);
+      r.v.push_back(w(i, 0, 0, UMX) / w(i, 0, 0, URHO) - v0);
+    });
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("solid 1D: the elastic precursor of a plastic impact is there in every frame", "[solid]") {
+  // The copper side of Table II: each half stopped by Δ = 0.2715 km/s, an elastic
+  // precursor (0.012 km/s, 0.49 GPa) 4.2 % ahead of the plastic shock after 20 µs
+  // (8.3 mm, 17 cells). Run in the frame of the shocked copper (v0 = 0) and in the one
+  // where the left half moves at 2 km/s (v0 = 1.7286, Table II's): the equations are
+  // Galilean invariant, and so must be the precursor. Measured on the left: the mean of
+  // v − v0 over the middle third of the exact precursor plateau, against the exact
+  // plateau (the oracle), within 25 % of the precursor's jump (its front and the shock's
+  // foot are smeared over 3–5 cells of the 17).
+  const Real du = 0.2715, t = 20, x0 = 100;
+  const ref::MaterialSpec cu = copperSpec();
+  const ref::RiemannSolution exact = ref::solveRiemann(cu, copperMoving(du), cu, copperMoving(-du), x0);
+  REQUIRE(exact.waves().front().kind == ref::WaveKind::ElasticShock);
+  const Real xe = x0 + exact.waves().front().head * t;  // the precursor's front
+  Real xp = xe;  // the plastic shock behind it
+  for (const auto& w : exact.waves())
+    if (w.kind == ref::WaveKind::PlasticShock && w.family < 0) xp = x0 + w.head * t;
+  REQUIRE(xp - xe > 8);
+  const Real plateau = exact.at(0.5 * (xe + xp), t).u() - du;  // v_B − v_A < 0
+  auto measured = [&](const FrameRun& r) {
+    Real s = 0;
+    int m = 0;
+    for (std::size_t i = 0; i < r.x.size(); ++i)
+      if (r.x[i] > xe + (xp - xe) / 3 && r.x[i] < xp - (xp - xe) / 3) {
+        s += r.v[i] - du;
+        ++m;
+      }
+    return s / m;
+  };
+  for (Real v0 : {0.0, 1.7286}) {
+    const Real p = measured(runInFrame(400, v0, du, t, true));
+    INFO("frame v0 = " << v0 << ": precursor plateau " << p << " km/s (exact " << plateau << ")");
+    CHECK(std::fabs(p - plateau) <= 0.25 * std::fabs(plateau));
+  }
+  // The MC slopes at the plastic shock (solid.plastic_shock_limiter = "mc") lose the
+  // precursor in the moving frame: the plateau stays at the state ahead.
+  const Real mc = measured(runInFrame(400, 1.7286, du, t, false));
+  INFO("MC at the plastic shock, v0 = 1.7286: precursor plateau " << mc);
+  CHECK(std::fabs(mc) < 0.25 * std::fabs(plateau));
 }
