@@ -29,9 +29,11 @@
 ///     but no interface was solved (§6.2.2);
 ///  6. each material phase's face fluxes by its own CTU solver on its present and
 ///     extended cells, first order next to extended data (§4.2);
-///  7. the cut-cell update, the redistribution (eqs. 11–17) and the phase's sources
-///     (eq. 63; the solid's plastic return and constraints, §6.2.3); cells the phase has
-///     left hold its absent state.
+///  7. the cut-cell update, the redistribution (eqs. 11–17) and the phase's sources:
+///     a fluid's (eq. 63: the reaction) on the hybrid state before the redistribution
+///     (eq. 159), a solid's (the plastic return and constraints) on the redistributed one
+///     (eqs. 157–158), both only where the phase is at tⁿ⁺¹; cells the phase has left
+///     hold its absent state.
 /// The step of §5.4: the largest rate of each material phase over the cells it occupies
 /// (no allowance for fractional occupancy), and the VOF's stable step near interfaces.
 ///
@@ -53,6 +55,16 @@
 #include "interface/VofAdvection.hpp"
 
 namespace cesf::coupling {
+
+/// Where a phase's sources enter the coupled step (§6.2.3).
+enum class SourcePlacement {
+  /// In the single-phase update, before the redistribution (eq. 159): the paper's choice
+  /// for "all other source terms, including chemical reaction" (the fluid's).
+  BeforeRedistribution,
+  /// After it, on the redistributed state (eqs. 157–158): the solid's plastic return and
+  /// its constraint corrections.
+  AfterRedistribution,
+};
 
 /// What the coupled step needs of a material phase (a fluid or a solid), over the level.
 template <int D>
@@ -85,8 +97,11 @@ class MaterialPhase {
   virtual Mat3 stress(int l, int i, int j, int k) const = 0;
   /// The CTU fluxes of box l (eqs. 54–58) with the masks.
   virtual void computeFluxes(int l, const hydro::CellMasks& masks, Real dt, hydro::BoxFluxes<D>& F) = 0;
-  /// The sources after the update (eq. 63, the solid's §6.2.3) on box l.
+  /// The sources (eq. 63, the solid's §6.2.3) on box l: U1 += Δt G of the time-centred
+  /// state of U0 and U1 (eqs. 158–159), in every valid cell.
   virtual void sources(int l, ConstView U0, View U1, Real dt) = 0;
+  /// Where they enter the step.
+  virtual SourcePlacement sourcePlacement() const = 0;
   /// The signal rate max_d (|v_d| + c)/Δx_d of one cell.
   virtual Real maxRate(int l, int i, int j, int k) const = 0;
   /// U of the absent state.

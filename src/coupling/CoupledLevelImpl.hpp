@@ -40,6 +40,29 @@ FArray<D> negatedPlanes(const FArray<D>& p) {
   return q;
 }
 
+/// A phase's sources on box l (MaterialPhase::sources) before the redistribution, only
+/// where it is at tⁿ⁺¹ (frac1 > 0): elsewhere U^ref (all deficit, no state) is set to U0
+/// for the call (a state the sources accept) and put back after.
+template <int D>
+void sourcesWherePresent(MaterialPhase<D>& m, int l, const Box<D>& cells, ConstView U0, View U1, ConstView frac1,
+                         Real dt) {
+  const int nc = m.nComp();
+  std::vector<Real> kept;
+  forEachCell(cells, [&](int i, int j, int k) {
+    if (frac1(i, j, k) > 0) return;
+    for (int c = 0; c < nc; ++c) {
+      kept.push_back(U1(i, j, k, c));
+      U1(i, j, k, c) = U0(i, j, k, c);
+    }
+  });
+  m.sources(l, U0, U1, dt);
+  std::size_t n = 0;
+  forEachCell(cells, [&](int i, int j, int k) {
+    if (frac1(i, j, k) > 0) return;
+    for (int c = 0; c < nc; ++c) U1(i, j, k, c) = kept[n++];
+  });
+}
+
 inline std::vector<Parity> velocityParities() { return {Parity::vector(0), Parity::vector(1), Parity::vector(2)}; }
 
 }  // namespace detail
@@ -370,6 +393,11 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       in.dt = dt;
       in.dx = dx;
       hybridUpdate<D>(vb, in, Uref[l].view(), deficit[l].view());
+      // Step 7b. Eq. (159): a fluid's sources (the reaction) in the single-phase update,
+      // before the redistribution. They change U^ref, not the deficit (which eq. 15
+      // takes from the difference of two updates that both carry them).
+      if (m->sourcePlacement() == SourcePlacement::BeforeRedistribution)
+        detail::sourcesWherePresent<D>(*m, l, vb, U0[l].view(), Uref[l].view(), ai.frac1, dt);
       // The ledger: what leaves the domain through this box's boundary faces (Σ A F,
       // outward positive).
       std::vector<Real> out(nc, 0.0);
@@ -402,7 +430,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       outflow_[a][c] += o[c];
       exchange_[a][c] += x[c];
     }
-    // Step 7b. Redistribution (eqs. 16–17) with the neighbours' deficits and weights.
+    // Step 7c. Redistribution (eqs. 16–17) with the neighbours' deficits and weights.
     Uref.exchange();
     deficit.exchange();
     std::vector<std::vector<Real>> lostByBox;
@@ -422,8 +450,10 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         if (L1(i, j, k, a) > 0) return;
         for (int c = 0; c < nc; ++c) u(i, j, k, c) = absent[c];
       });
-      // Step 7c. The sources (eq. 63; the solid's plastic return and constraints).
-      m->sources(l, U0[l].view(), u, dt);
+      // Step 7d. Eqs. (157)–(158): a solid's sources (the plastic return and the
+      // constraints) on the redistributed state (the cells the phase left hold its
+      // absent state, which they leave alone).
+      if (m->sourcePlacement() == SourcePlacement::AfterRedistribution) m->sources(l, U0[l].view(), u, dt);
     }
     });
     rep.unplaced[a] = mpi::orderedSum(ids, lostByBox, layout_.size(), nc);  // same boxes, same order as ids

@@ -145,6 +145,10 @@ class PhysicsPhase final : public MaterialPhase<D> {
     phys_->template sources<D>(U_.validBox(l), U0, U1, dt, carried_ ? (*carried_)[l].view() : View());
   }
 
+  SourcePlacement sourcePlacement() const override {
+    return kSolid ? SourcePlacement::AfterRedistribution : SourcePlacement::BeforeRedistribution;
+  }
+
   Real maxRate(int l, int i, int j, int k) const override {
     const Box<D> one(IntVect<D>::fromIJK(i, j, k), IntVect<D>::fromIJK(i, j, k));
     return phys_->template maxRate<D>(one, U_[l].view(), U_.domain().dx());

@@ -276,6 +276,42 @@ TEST_CASE("coupled 1D: with the velocity correction of eqs. 50-52 the solid-flui
 
 namespace {
 
+/// A gas of parameters gp (primitive state q where it is) left of a rigid wall at x0 on
+/// the n cells of [0, 1], the wall's side of x0 holding the gas's absent state.
+struct GasWall {
+  ProblemDomain<1> dom;
+  BoxLayout<1> layout;
+  std::shared_ptr<const fluid::FluidPhysics> fp;
+  GasPhase* gas = nullptr;
+  std::unique_ptr<CoupledLevel<1>> level;
+
+  GasWall(int n, int maxBox, const materials::GasParams& gp, const Real* q, Real x0,
+          const std::array<std::array<BCKind, 2>, 1>& kinds)
+      : dom(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {1.0 / n}),
+        layout(dom, maxBox, 1),
+        fp(std::make_shared<const fluid::FluidPhysics>(std::make_shared<materials::ReactingIdealGas>(gp),
+                                                       fluid::FluidOptions{})) {
+    auto g = std::make_unique<GasPhase>(layout, fp, kinds);
+    gas = g.get();
+    std::array<CoupledPhase<1>, 2> phases;
+    phases[0] = {"gas", std::move(g), false};
+    phases[1] = {"rigid", nullptr, true};
+    level = std::make_unique<CoupledLevel<1>>(layout, std::move(phases), kinds);
+    Real U[fluid::kNumCons], A[fluid::kNumCons];
+    fp->primToCons(q, U);
+    gas->absentConserved(A);
+    for (int l = 0; l < level->fractions().numLocal(); ++l) {
+      const View L = level->fractions()[l].view(), G = gas->U()[l].view();
+      forEachCell(level->fractions().validBox(l), [&](int i, int, int) {
+        const Real a = std::clamp(x0 * n - i, 0.0, 1.0);
+        L(i, 0, 0, 0) = a;
+        L(i, 0, 0, 1) = 1 - a;
+        for (int c = 0; c < fluid::kNumCons; ++c) G(i, 0, 0, c) = a > 0 ? U[c] : A[c];
+      });
+    }
+  }
+};
+
 /// A gas (γ = 1.4) at ρ = 1, P = 1 moving at u into a rigid wall at x0 (a face of the n
 /// cells of [0, 1]), to time t: the L1 error of ρ on [0, x0) against the exact mirror
 /// problem (the wall is its symmetry plane), and the ledger's residual.
@@ -286,33 +322,14 @@ struct WallRun {
 };
 
 WallRun gasIntoWall(int n, Real u, Real x0, Real t) {
-  const ProblemDomain<1> dom(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {1.0 / n});
-  const BoxLayout<1> layout(dom, 32, 1);
   const std::array<std::array<BCKind, 2>, 1> kinds{{{BCKind::Outflow, BCKind::Outflow}}};
   materials::GasParams gp = materials::pbx9404LikeGas();
   gp.Qdot0 = 0;
   gp.gamma = 1.4;
-  auto fp = std::make_shared<const fluid::FluidPhysics>(std::make_shared<materials::ReactingIdealGas>(gp),
-                                                        fluid::FluidOptions{});
-  auto g = std::make_unique<GasPhase>(layout, fp, kinds);
-  GasPhase* gas = g.get();
-  std::array<CoupledPhase<1>, 2> phases;
-  phases[0] = {"gas", std::move(g), false};
-  phases[1] = {"rigid", nullptr, true};
-  CoupledLevel<1> level(layout, std::move(phases), kinds);
-  Real U[fluid::kNumCons], A[fluid::kNumCons];
   const Real q[fluid::kNumPrim] = {1.0, u, 0, 0, 1.0 / 0.4, 1.0, 0};
-  fp->primToCons(q, U);
-  gas->absentConserved(A);
-  for (int l = 0; l < level.fractions().numLocal(); ++l) {
-    const View L = level.fractions()[l].view(), G = gas->U()[l].view();
-    forEachCell(level.fractions().validBox(l), [&](int i, int, int) {
-      const Real a = std::clamp(x0 * n - i, 0.0, 1.0);
-      L(i, 0, 0, 0) = a;
-      L(i, 0, 0, 1) = 1 - a;
-      for (int c = 0; c < fluid::kNumCons; ++c) G(i, 0, 0, c) = a > 0 ? U[c] : A[c];
-    });
-  }
+  GasWall w(n, 32, gp, q, x0, kinds);
+  CoupledLevel<1>& level = *w.level;
+  GasPhase* gas = w.gas;
   const std::vector<Real> t0 = level.totals(0);
   Real time = 0;
   WallRun r;
@@ -418,4 +435,52 @@ TEST_CASE("coupled 1D: the tracked interface moves with the interface problem's 
     CHECK(std::fabs(lag) < previous);
     previous = std::fabs(lag);
   }
+}
+
+TEST_CASE("coupled 1D: a reacting gas at rest against a wall burns at the rate of eq. 106 in every cell",
+          "[coupling][coupled]") {
+  // The gas (Table I's, Q̇₀ lowered to 1 kJ/(g µs) so the burn takes many steps) at rest
+  // above T_R against a wall 2e-7 of a cell off a face: nothing moves, so the state stays
+  // uniform and eq. (106) integrates exactly, Q(t) = Q₀ − Q̇₀ t, in every cell the gas
+  // holds — the cut cell too, whose source the coupled step applies before the
+  // redistribution (eq. 159). ρE is unchanged by the reaction (E includes Q), so the
+  // ledger holds to round-off.
+  const int n = 50;
+  const std::array<std::array<BCKind, 2>, 1> kinds{{{BCKind::Reflecting, BCKind::Outflow}}};
+  materials::GasParams gp = materials::pbx9404LikeGas();
+  gp.Qdot0 = 1.0;
+  const Real rho = 1.84, Q0 = 5.543, e = 5.0;  // e: T = e/C_V far above T_R
+  const materials::ReactingIdealGas eos(gp);
+  REQUIRE(eos.reactionRate(rho, e) == gp.Qdot0);
+  const Real q[fluid::kNumPrim] = {rho, 0, 0, 0, rho * e, eos.pressure(rho, e), Q0};
+  GasWall w(n, 16, gp, q, 0.5 + 2e-7 / n, kinds);  // 2e-7 of gas in cell n/2
+  CoupledLevel<1>& level = *w.level;
+  GasPhase* gas = w.gas;
+  const std::vector<Real> t0 = level.totals(0);
+  const Real t = 0.5;
+  Real time = 0;
+  int steps = 0;
+  while (time < t * (1 - 1e-12)) {
+    const Real dt = std::min(level.stableDt(0.7), t - time);
+    level.advance(dt);
+    time += dt;
+    ++steps;
+  }
+  REQUIRE(steps > 10);
+  Real worst = 0;
+  int cells = 0;
+  for (int l = 0; l < level.fractions().numLocal(); ++l) {
+    const ConstView L = level.fractions()[l].constView(), G = gas->U()[l].constView();
+    forEachCell(level.fractions().validBox(l), [&](int i, int, int) {
+      if (!(L(i, 0, 0, 0) > 0)) return;
+      ++cells;
+      worst = std::max(worst, std::fabs(G(i, 0, 0, fluid::URHOQ) / G(i, 0, 0, fluid::URHO) - (Q0 - gp.Qdot0 * t)));
+    });
+  }
+  INFO(steps << " steps, " << cells << " gas cells: largest |Q - (Q0 - Qdot0 t)| " << worst);
+  CHECK(cells == n / 2 + 1);
+  CHECK(worst <= 1e-12 * Q0);  // round-off of the steps' sums
+  const std::vector<Real> t1 = level.totals(0);
+  for (int c : {fluid::URHO, fluid::UENER})
+    CHECK(std::fabs(t1[c] - (t0[c] - level.boundaryOutflow(0)[c] - level.interfaceOutflow(0)[c])) <= 1e-13 * t0[c]);
 }
