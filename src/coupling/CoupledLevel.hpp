@@ -95,6 +95,11 @@ class MaterialPhase {
                             const materials::Vec3& c, Real* F) const = 0;
   /// The Cauchy stress of a cell's state (a fluid's −P I).
   virtual Mat3 stress(int l, int i, int j, int k) const = 0;
+  /// The modulus M of the fractions' eq. (26) at a cell's state: a fluid's isentropic
+  /// K_S = ρc² (eq. 154), a solid's K_S from its elastic constants (eqs. 155–156). With two
+  /// phases eq. 26 is the identity (Σ Λ̃ = 1 by construction), so the two-phase step does
+  /// not evaluate it; a vacuum's M is 0 and a rigid wall's ∞ (VofAdvection.hpp).
+  virtual Real modulus(int l, int i, int j, int k) const = 0;
   /// The CTU fluxes of box l (eqs. 54–58) with the masks.
   virtual void computeFluxes(int l, const hydro::CellMasks& masks, Real dt, hydro::BoxFluxes<D>& F) = 0;
   /// The sources (eq. 63, the solid's §6.2.3) on box l: U1 += Δt G of the time-centred

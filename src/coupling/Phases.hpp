@@ -136,6 +136,21 @@ class PhysicsPhase final : public MaterialPhase<D> {
     }
   }
 
+  Real modulus(int l, int i, int j, int k) const override {
+    const ConstView u = U_[l].view();
+    if constexpr (kSolid) {
+      bool ok;
+      const materials::SolidState s = solid::detail::stateOf(u, i, j, k, ok);
+      if (!ok) throw RunError("coupled step: an inadmissible solid state where its modulus (eq. 155) is needed");
+      return phys_->model().bulkModulus(s);  // eqs. (155)–(156)
+    } else {
+      const Real rho = u(i, j, k, fluid::URHO);
+      const materials::Vec3 v = materials::Vec3(u(i, j, k, fluid::UMX), u(i, j, k, fluid::UMY), u(i, j, k, fluid::UMZ)) / rho;
+      const Real e = (u(i, j, k, fluid::UENER) - u(i, j, k, fluid::URHOQ)) / rho - 0.5 * v.squaredNorm();
+      return phys_->eos().bulkModulus(rho, e);  // eq. (154): ρc²
+    }
+  }
+
   void computeFluxes(int l, const hydro::CellMasks& masks, Real dt, hydro::BoxFluxes<D>& F) override {
     driver_.computeFluxes(U_.validBox(l), U_[l].view(), U_.domain().dx(), dt, F, masks,
                           carried_ ? ConstView((*carried_)[l].view()) : ConstView());

@@ -193,15 +193,24 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
         lt[0] = l0;
         lt[1] = 1 - l0;  // eq. 24 for phase 1 with 𝒱¹ = 𝒱^tot − 𝒱⁰; Σ = 1, eq. 26 is the identity
       } else {
-        Real sum = 0, inv = 0;
+        Real sum = 0, inv = 0, soft = 0;
         for (int a = 0; a < nPh; ++a) {
           lt[a] = (vol * L(i, j, k, a) + net(a)) / den;  // eq. 24
           sum += lt[a];
-          inv += lt[a] / (moduli ? M(i, j, k, a) : Real(1));
+          const Real m = moduli ? M(i, j, k, a) : Real(1);
+          if (m == 0) soft += lt[a];  // vacuum: no resistance to compression
+          else inv += lt[a] / m;      // (a rigid phase, m = ∞, adds nothing)
         }
-        const Real mBar = inv > 0 ? 1 / inv : 0;  // eq. 23b
-        for (int a = 0; a < nPh; ++a)              // eq. 26
-          lt[a] += lt[a] * mBar / (moduli ? M(i, j, k, a) : Real(1)) * (1 - sum);
+        if (soft > 0) {
+          // Eq. 26 in the limit of a zero modulus: the phases without one take the whole
+          // defect 1 − ΣΛ̃, in proportion to their Λ̃ (M̄/M^α → ∞ · 0 elsewhere).
+          for (int a = 0; a < nPh; ++a)
+            if (M(i, j, k, a) == 0) lt[a] += lt[a] / soft * (1 - sum);
+        } else {
+          const Real mBar = inv > 0 ? 1 / inv : 0;  // eq. 23b
+          for (int a = 0; a < nPh; ++a)              // eq. 26
+            lt[a] += lt[a] * mBar / (moduli ? M(i, j, k, a) : Real(1)) * (1 - sum);
+        }
       }
       for (int a = 0; a < nPh; ++a) {
         minL = std::min(minL, lt[a]);

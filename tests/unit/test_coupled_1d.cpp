@@ -484,3 +484,16 @@ TEST_CASE("coupled 1D: a reacting gas at rest against a wall burns at the rate o
   for (int c : {fluid::URHO, fluid::UENER})
     CHECK(std::fabs(t1[c] - (t0[c] - level.boundaryOutflow(0)[c] - level.interfaceOutflow(0)[c])) <= 1e-13 * t0[c]);
 }
+
+TEST_CASE("coupled: each material phase's modulus of eq. 26 (eqs. 154-156)", "[coupling][coupled]") {
+  // The gas's K_S = ρc² = γP (an ideal gas, eq. 154) and the copper's at its reference
+  // state K_0S (Table I; eqs. 155–156 from the elastic constants), each to round-off of
+  // its evaluation; the Table II problem's cells.
+  const ref::MaterialSpec g = inertGasSpec();
+  const ref::PointState cu = testing::copperAt(1.0, Vec3::Zero());
+  const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
+  Problem p(20, 32, false, cu, gs, 0.5);
+  const materials::GasParams gp = materials::pbx9404LikeGas();
+  CHECK(p.gas->modulus(0, 15, 0, 0) == Approx(gp.gamma * 0.1).epsilon(1e-12));
+  CHECK(p.copper->modulus(0, 2, 0, 0) == Approx(materials::copperSolid().K0S).epsilon(1e-10));
+}

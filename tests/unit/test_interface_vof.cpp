@@ -237,6 +237,26 @@ TEST_CASE("vof: the result does not depend on the box size", "[interface][vof]")
   CHECK(a == b);  // bitwise
 }
 
+namespace {
+
+/// Three phases from two two-phase runs: a's phase 0, b's phase 0, and the rest; their
+/// moduli M.
+void fillThreePhases(LevelData<2>& frac, LevelData<2>& moduli, const VofRun<2>& a, const VofRun<2>& b,
+                     std::array<Real, 3> M) {
+  for (int l = 0; l < frac.numLocal(); ++l) {
+    View f = frac[l].view(), m = moduli[l].view();
+    ConstView fa = a.frac[l].view(), fb = b.frac[l].view();
+    forEachCell(frac.validBox(l), [&](int i, int j, int k) {
+      f(i, j, k, 0) = fa(i, j, k, 0);
+      f(i, j, k, 1) = fb(i, j, k, 0);
+      f(i, j, k, 2) = 1 - fa(i, j, k, 0) - fb(i, j, k, 0);
+      for (int c = 0; c < 3; ++c) m(i, j, k, c) = M[c];
+    });
+  }
+}
+
+}  // namespace
+
 TEST_CASE("vof: three phases stay conserved and sum to one", "[interface][vof]") {
   // N > 2: every phase has its own ELVIRA planes and eq. 26 restores the sum with the
   // moduli. Two disks in a background, rotated without the floor (ε = 0). The three
@@ -252,18 +272,7 @@ TEST_CASE("vof: three phases stay conserved and sum to one", "[interface][vof]")
   fillBall<2>(two, {0.5, 0.7, 0}, 0.12);
   VofRun<2> other(48, 16, BCKind::Outflow);
   fillBall<2>(other, {0.5, 0.3, 0}, 0.1);
-  for (int l = 0; l < frac.numLocal(); ++l) {
-    View f = frac[l].view(), m = moduli[l].view();
-    ConstView a = two.frac[l].view(), b = other.frac[l].view();
-    forEachCell(frac.validBox(l), [&](int i, int j, int k) {
-      f(i, j, k, 0) = a(i, j, k, 0);
-      f(i, j, k, 1) = b(i, j, k, 0);
-      f(i, j, k, 2) = 1 - a(i, j, k, 0) - b(i, j, k, 0);
-      m(i, j, k, 0) = 1.0;
-      m(i, j, k, 1) = 3.0;
-      m(i, j, k, 2) = 0.5;
-    });
-  }
+  fillThreePhases(frac, moduli, two, other, {1.0, 3.0, 0.5});
   auto vols = [&] {
     std::array<Real, 3> v{};
     for (int l = 0; l < frac.numLocal(); ++l) {
@@ -292,6 +301,40 @@ TEST_CASE("vof: three phases stay conserved and sum to one", "[interface][vof]")
     });
   }
   CHECK(worst < 1e-13);
+}
+
+TEST_CASE("vof: a phase of zero modulus (vacuum) takes the whole defect of eq. 26", "[interface][vof]") {
+  // Phase 2 with M = 0: by eq. 26 in that limit phases 0 and 1 keep their Λ̃ of eq. 24,
+  // which phase 0's own fluxes (its own planes) determine. So phase 0 evolves exactly as
+  // in a two-phase run of phase 0 against the rest, cell by cell (to round-off of the
+  // different sums), while phase 2 closes Σ Λ = 1.
+  VofRun<2> two(48, 16, BCKind::Outflow);
+  fillBall<2>(two, {0.5, 0.7, 0}, 0.12);
+  VofRun<2> other(48, 16, BCKind::Outflow);
+  fillBall<2>(other, {0.5, 0.3, 0}, 0.1);
+  PhysBC<2> bc3(VofRun<2>::kinds(BCKind::Outflow), std::vector<Parity>(3, Parity::scalar()));
+  LevelData<2> frac(two.layout, 3, interface::VofAdvection<2>::ghostWidth());
+  LevelData<2> moduli(two.layout, 3, 0);
+  fillThreePhases(frac, moduli, two, other, {1.0, 3.0, 0.0});
+  const auto field = advection::makeVelocityField(rotation({0.5, 0.5, 0}, {0, 0, 2 * M_PI}));
+  interface::VofAdvection<2> vof3(*field, bc3, {0.0});
+  interface::VofAdvection<2> vof2(*field, two.bc, {0.0});
+  const Real dt = 0.5 * vof3.stableDt(frac, 0);
+  for (int s = 0; s < 30; ++s) {
+    vof3.advance(frac, s * dt, dt, &moduli);
+    vof2.advance(two.frac, s * dt, dt);
+  }
+  Real worst = 0, sum = 0;
+  for (int l = 0; l < frac.numLocal(); ++l) {
+    ConstView f = frac[l].view(), a = two.frac[l].view();
+    forEachCell(frac.validBox(l), [&](int i, int j, int k) {
+      worst = std::max(worst, std::abs(f(i, j, k, 0) - a(i, j, k, 0)));
+      sum = std::max(sum, std::abs(f(i, j, k, 0) + f(i, j, k, 1) + f(i, j, k, 2) - 1));
+    });
+  }
+  INFO("phase 0 against the two-phase run: " << worst << "; largest |sum - 1| " << sum);
+  CHECK(worst <= 1e-14);
+  CHECK(sum <= 1e-13);
 }
 
 TEST_CASE("vof: eq. 28 averages cell velocities to faces", "[interface][vof]") {
