@@ -27,6 +27,21 @@ void GasParams::validate() const {
 
 ReactingIdealGas::ReactingIdealGas(const GasParams& p) : p_(p) { p_.validate(); }
 
+ReactingIdealGas::ReactingIdealGas(const GasParams& p, std::string modelName) : ReactingIdealGas(p) {
+  name_ = std::move(modelName);
+}
+
+GasParams IdealGasParams::asGasParams() const {
+  GasParams p;
+  p.gamma = gamma;
+  p.E0 = E0;
+  p.rho0 = rho0;
+  p.Qdot0 = 0;
+  p.TR = 0;
+  p.MW = kGasConstantPerMole / (CV * (gamma - 1));  // so that R/(γ − 1) = C_V (eq. 105)
+  return p;
+}
+
 void ReactingIdealGas::check(Real rho, Real e, const char* eName) const {
   if (!(std::isfinite(rho) && rho > 0.0))
     throwInvalidState(kModel, "density must be finite and > 0", fmt::format("rho = {:.17g}, {} = {:.17g}", rho, eName, e));

@@ -30,6 +30,18 @@ struct GasParams {
   void validate() const;
 };
 
+/// The plain ideal gas (`model = "ideal-gas"`): γ and C_V, and the reference state
+/// (ρ₀, 𝓔₀) of its entropy; no chemistry. Built as the reacting gas with Q̇₀ = 0 and
+/// MW = R/(C_V(γ − 1)), so every solver and the exact oracle take it as they take that.
+struct IdealGasParams {
+  Real gamma = 1.4;      ///< γ (> 1) [-]
+  Real CV = 0.718e-3;    ///< C_V (> 0) [kJ/(g K)] (air)
+  Real rho0 = 1.0;       ///< reference density of the entropy (> 0) [g/cc]
+  Real E0 = 1.0;         ///< 𝓔 at (ρ₀, S₀) (> 0) [kJ/g]
+  /// The reacting gas's parameters of this gas.
+  GasParams asGasParams() const;
+};
+
 /// The reacting ideal gas: 𝓔(ρ, S) of eq. (102), P (103), T (104), C_V (105) and the
 /// threshold reaction rate (106). Chemical energy Q is carried by the solver as ρQ; this
 /// class only says how fast it is released.
@@ -37,11 +49,13 @@ class ReactingIdealGas final : public FluidEos {
  public:
   /// A gas with validated parameters (InputError otherwise).
   explicit ReactingIdealGas(const GasParams& p);
+  /// The same gas under another model name (the plain `ideal-gas`: Q̇₀ = 0).
+  ReactingIdealGas(const GasParams& p, std::string modelName);
 
   /// The parameters.
   const GasParams& params() const { return p_; }
 
-  std::string modelName() const override { return "reacting-ideal-gas"; }
+  std::string modelName() const override { return name_; }
   /// eq. (102): 𝓔 = 𝓔₀ [(ρ/ρ₀) exp((S − S₀)/R)]^(γ_p − 1).
   Real energyFromEntropy(Real rho, Real dS) const override;
   /// Inverse of eq. (102): S − S₀ = R [ln(𝓔/𝓔₀)/(γ_p − 1) − ln(ρ/ρ₀)]; needs 𝓔 > 0.
@@ -69,6 +83,7 @@ class ReactingIdealGas final : public FluidEos {
   Real chemicalRelease(Real rho, Real e, Real Q, Real dt) const;
 
  private:
+  std::string name_ = "reacting-ideal-gas";
   void check(Real rho, Real e, const char* eName) const;
   GasParams p_;
 };

@@ -28,6 +28,7 @@ struct Param {
   io::NumRange range;
   Real P::*member;
   bool nonZero = false;  ///< extra check: value ≠ 0 (q of eq. 112)
+  bool defaulted = false;  ///< may be left out without a preset (the struct's default holds)
 };
 
 using io::NumRange;
@@ -63,6 +64,19 @@ const std::vector<Param<SolidParams>>& solidParams() {
   return v;
 }
 
+const std::vector<Param<IdealGasParams>>& idealParams() {
+  static const std::vector<Param<IdealGasParams>> v = {
+      {"gamma", "γ [-] (required)", NumRange::greaterThan(1), &IdealGasParams::gamma},
+      {"CV", "heat capacity C_V [kJ/(g K)], for the temperature (default 0.718e-3, air)", NumRange::greaterThan(0),
+       &IdealGasParams::CV, false, true},
+      {"rho0", "reference density of the entropy [g/cc] (default 1)", NumRange::greaterThan(0), &IdealGasParams::rho0,
+       false, true},
+      {"E0", "specific internal energy at the entropy's reference state [kJ/g] (default 1)", NumRange::greaterThan(0),
+       &IdealGasParams::E0, false, true},
+  };
+  return v;
+}
+
 const std::vector<Param<StiffenedGasParams>>& stiffenedParams() {
   static const std::vector<Param<StiffenedGasParams>> v = {
       {"gamma", "γ [-]", NumRange::greaterThan(1), &StiffenedGasParams::gamma},
@@ -90,7 +104,7 @@ void addVariant(io::TableSpec& t, const char* model, const char* description, co
     v.add(std::move(k));
   }
   // Without a preset, every parameter must be given; a preset must belong to the model.
-  v.addCheck({fmt::format("without `preset`, all {} parameters are required; `preset` is one of {}", model,
+  v.addCheck({fmt::format("without `preset`, the {} parameters without a default are required; `preset` is one of {}", model,
                           fmt::join(presets, ", ")),
               [params, presets, model = std::string(model)](io::RuleContext& c, const std::string& path) {
                 const auto preset = c.string(path + ".preset");
@@ -109,7 +123,7 @@ void addVariant(io::TableSpec& t, const char* model, const char* description, co
                   return;
                 }
                 for (const auto& p : params)
-                  if (!c.node(path + "." + p.key))
+                  if (!p.defaulted && !c.node(path + "." + p.key))
                     c.error(path, fmt::format("{}.{} is required (no preset given for model \"{}\")", path, p.key, model));
               }});
 }
@@ -120,7 +134,7 @@ P readParams(const toml::table& t, P base, const std::vector<Param<P>>& params, 
   for (const auto& p : params) {
     if (auto v = t[std::string_view(p.key)].value<double>())
       base.*(p.member) = *v;
-    else if (!havePreset)
+    else if (!havePreset && !p.defaulted)
       throw InputError(fmt::format("material \"{}\": parameter {} is required (no preset given)", name, p.key));
   }
   return base;
@@ -143,6 +157,7 @@ void registerMaterialKeys(io::Schema& s) {
   addVariant(m, "reacting-ideal-gas", "Reacting ideal gas, eqs. (102)-(106).", gasParams(), gasPresetNames());
   addVariant(m, "elastic-plastic-solid", "Elastically isotropic elastic-plastic solid, eqs. (107)-(122).",
              solidParams(), solidPresetNames());
+  addVariant(m, "ideal-gas", "Ideal gas P = (γ-1)ρ𝓔 (eqs. 102-105 without chemistry).", idealParams(), {});
   addVariant(m, "stiffened-gas", "Stiffened gas P = (γ-1)ρ𝓔 - γP∞ (docs/adding-a-scheme.md).", stiffenedParams(),
              {});
 }
@@ -160,6 +175,10 @@ MaterialDef buildMaterial(const toml::table& t) {
       const SolidParams p =
           readParams(t, preset ? solidPreset(*preset) : SolidParams{}, solidParams(), preset.has_value(), d.name);
       d.solid = std::make_shared<ElasticPlasticSolid>(p);
+    } else if (d.model == "ideal-gas") {
+      if (preset) throw InputError(fmt::format("preset \"{}\" is not an ideal-gas preset (there are none)", *preset));
+      const IdealGasParams p = readParams(t, IdealGasParams{}, idealParams(), false, d.name);
+      d.fluid = std::make_shared<ReactingIdealGas>(p.asGasParams(), "ideal-gas");
     } else if (d.model == "stiffened-gas") {
       if (preset) throw InputError(fmt::format("preset \"{}\" is not a stiffened-gas preset (there are none)", *preset));
       const StiffenedGasParams p = readParams(t, StiffenedGasParams{}, stiffenedParams(), false, d.name);

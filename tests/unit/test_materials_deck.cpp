@@ -95,3 +95,46 @@ preset = "copper"
   toml::table raw = toml::parse("name = \"x\"\nmodel = \"elastic-plastic-solid\"\npreset = \"copper\"\nq = 0.0\n");
   CHECK_THROWS_WITH(buildMaterial(raw), Catch::Contains("material \"x\"") && Catch::Contains("q = 0"));
 }
+
+TEST_CASE("deck: the plain ideal gas by its own name", "[materials]") {
+  // model = "ideal-gas" with γ and C_V: P = (γ − 1)ρ𝓔 and c² = γP/ρ (eqs. 103, 80) as
+  // the reacting gas of the same γ gives them (bitwise: the fluid solvers and the oracle
+  // see the same gas), T = 𝓔/C_V (eq. 104 with eq. 105's C_V), no reaction at any T.
+  toml::table deck;
+  const std::string diags = validate(R"(
+[[material]]
+name = "air"
+model = "ideal-gas"
+gamma = 1.4
+CV = 0.718e-3
+
+[[material]]
+name = "old"
+model = "reacting-ideal-gas"
+preset = "PBX-9404-like"
+gamma_p = 1.4
+Qdot0 = 0.0
+)",
+                                     deck);
+  INFO(diags);
+  REQUIRE(diags.empty());
+  const auto mats = buildMaterials(deck);
+  const auto* air = dynamic_cast<const ReactingIdealGas*>(mats[0].fluid.get());
+  const auto* old = dynamic_cast<const ReactingIdealGas*>(mats[1].fluid.get());
+  REQUIRE(air);
+  REQUIRE(old);
+  CHECK(air->modelName() == "ideal-gas");
+  for (Real rho : {0.125, 1.0, 7.5})
+    for (Real e : {1e-3, 2.5, 40.0}) {
+      CHECK(air->pressure(rho, e) == old->pressure(rho, e));
+      CHECK(air->soundSpeedSquared(rho, e) == old->soundSpeedSquared(rho, e));
+      CHECK(air->pressure(rho, e) == Approx(0.4 * rho * e).epsilon(1e-15));
+      CHECK(air->temperature(rho, e) == Approx(e / 0.718e-3).epsilon(1e-14));
+      CHECK(air->reactionRate(rho, e) == 0.0);
+    }
+  // γ is required; a preset is refused (there are none).
+  toml::table bad;
+  CHECK_THAT(validate("[[material]]\nname = \"x\"\nmodel = \"ideal-gas\"\nCV = 1e-3\n", bad),
+             Catch::Contains("material[0].gamma is required"));
+  CHECK_THROWS_WITH(buildMaterials(bad), Catch::Contains("gamma is required"));
+}
