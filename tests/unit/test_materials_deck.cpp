@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -27,11 +28,19 @@ std::string validate(const std::string& text, toml::table& deck) {
   return d.str();
 }
 
+/// The materials of a deck that must validate without a diagnostic.
+std::vector<MaterialDef> buildValid(const std::string& text) {
+  toml::table deck;
+  const std::string diags = validate(text, deck);
+  INFO(diags);
+  REQUIRE(diags.empty());
+  return buildMaterials(deck);
+}
+
 }  // namespace
 
 TEST_CASE("deck: presets with overrides build the Table I materials", "[materials]") {
-  toml::table deck;
-  const std::string diags = validate(R"(
+  const auto mats = buildValid(R"(
 [[material]]
 name = "explosive"
 model = "reacting-ideal-gas"
@@ -43,11 +52,7 @@ name = "liner"
 model = "elastic-plastic-solid"
 preset = "copper"
 sigma_Y = 0.3
-)",
-                                     deck);
-  INFO(diags);
-  REQUIRE(diags.empty());
-  const auto mats = buildMaterials(deck);
+)");
   REQUIRE(mats.size() == 2);
   const auto* gas = dynamic_cast<const ReactingIdealGas*>(mats[0].fluid.get());
   REQUIRE(gas);
@@ -100,8 +105,7 @@ TEST_CASE("deck: the plain ideal gas by its own name", "[materials]") {
   // model = "ideal-gas" with γ and C_V: P = (γ − 1)ρ𝓔 and c² = γP/ρ (eqs. 103, 80) as
   // the reacting gas of the same γ gives them (bitwise: the fluid solvers and the oracle
   // see the same gas), T = 𝓔/C_V (eq. 104 with eq. 105's C_V), no reaction at any T.
-  toml::table deck;
-  const std::string diags = validate(R"(
+  const auto mats = buildValid(R"(
 [[material]]
 name = "air"
 model = "ideal-gas"
@@ -114,11 +118,7 @@ model = "reacting-ideal-gas"
 preset = "PBX-9404-like"
 gamma_p = 1.4
 Qdot0 = 0.0
-)",
-                                     deck);
-  INFO(diags);
-  REQUIRE(diags.empty());
-  const auto mats = buildMaterials(deck);
+)");
   const auto* air = dynamic_cast<const ReactingIdealGas*>(mats[0].fluid.get());
   const auto* old = dynamic_cast<const ReactingIdealGas*>(mats[1].fluid.get());
   REQUIRE(air);
