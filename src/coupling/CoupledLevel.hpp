@@ -38,8 +38,8 @@
 /// (no allowance for fractional occupancy), and the VOF's stable step near interfaces.
 ///
 /// Scope of this stage: two phases (three-phase cells come with the multi-dimensional
-/// coupling); the Riemann problems use the cells' tⁿ states (the paper adds half a step of
-/// sources; for the inert gas and the elastic solid in these problems that is zero).
+/// coupling); the Riemann problems use the cells' tⁿ states advanced by half a step of
+/// their sources, as the paper does (§5.3.3, end), where the phase's tracing does too.
 
 #include <array>
 #include <memory>
@@ -84,8 +84,12 @@ class MaterialPhase {
   virtual void afterExtension(int l, const Box<D>& cells, ConstView cls) = 0;
   /// The material velocity of a cell.
   virtual materials::Vec3 velocity(int l, int i, int j, int k) const = 0;
-  /// The side of an interface problem of a cell's state, in the frame R of normal n.
-  virtual InterfaceSide side(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& n) const = 0;
+  /// The side of an interface problem of a cell's state, in the frame R of normal n,
+  /// advanced by half a step Δt/2 of its sources where its tracing adds them too (§5.3.3,
+  /// end: a solid's plastic source of eq. 136 from its last rates, solid.trace_source; a
+  /// fluid's reaction, fluid.trace_reaction), so that the interface problem and the faces
+  /// next to it are centred alike.
+  virtual InterfaceSide side(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& n, Real dt) const = 0;
   /// F^B (eq. 151) of the cell's phase with outward normal nOut (grid frame): the
   /// interface traction σ* nOut, the side's starred velocity v (grid), its amplitudes c
   /// (solid) in the frame R, whose normal is ±nOut; `side` is the cell's side of the
@@ -188,7 +192,7 @@ class CoupledLevel {
  private:
   void extendPhases();
   void correctExtendedVelocities();
-  void solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes);
+  void solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes, Real dt);
 
   const BoxLayout<D>& layout_;
   std::array<CoupledPhase<D>, 2> phases_;

@@ -120,7 +120,7 @@ void CoupledLevel<D>::extendPhases() {
 }
 
 template <int D>
-void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes) {
+void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes, Real dt) {
   vInterface_.setVal(0);
   normal_.setVal(0);
   hasStar_.setVal(0);
@@ -161,7 +161,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
       // Step 2. The two sides in the frame, the interface problem (§5.3).
       auto sideOf = [&](int a) {
         const MaterialPhase<D>* m = phases_[a].material.get();
-        return m ? m->side(l, i, j, k, R, n) : (phases_[a].rigid ? rigidSide(0) : vacuumSide());
+        return m ? m->side(l, i, j, k, R, n, dt) : (phases_[a].rigid ? rigidSide(0) : vacuumSide());
       };
       const std::array<InterfaceSide, 2> side = {sideOf(0), sideOf(1)};
       const InterfaceStar st = solveInterface(side[0], side[1], options_.contact);
@@ -274,7 +274,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   extendPhases();
   // Step 3. The tⁿ planes; the interface problems of the two-phase cells (§5.3).
   const auto planes0 = vof_.planesOfLevel(frac_, 1);
-  solveInterfaces(planes0);
+  solveInterfaces(planes0, dt);
   if (options_.velocityCorrection) correctExtendedVelocities();
   // Step 4. The interface velocity field (eqs. 152–153, extended into vacuum), its face
   // averages (eq. 28), the fractions at tⁿ⁺¹ (eqs. 24–27) and their planes.

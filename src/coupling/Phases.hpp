@@ -72,12 +72,26 @@ class PhysicsPhase final : public MaterialPhase<D> {
     return materials::Vec3(u(i, j, k, 1), u(i, j, k, 2), u(i, j, k, 3)) / r;
   }
 
-  InterfaceSide side(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& n) const override {
+  InterfaceSide side(int l, int i, int j, int k, const Mat3& R, const materials::Vec3& n, Real dt) const override {
     if constexpr (kSolid) {
       bool ok;
       const materials::SolidState s = solid::detail::stateOf(U_[l].view(), i, j, k, ok);
       if (!ok) throw RunError("coupled step: an inadmissible solid state in an interface cell");
-      const Mat3 sigma = phys_->model().stress(s);
+      // §5.3.3 (end): the traction of the state advanced by Δt/2 of the plastic source
+      // (eq. 136) at the last step's rates h, K, as the tracing does (eq. 137's b_n).
+      // (With solid.trace_source, as the faces next to it.)
+      materials::SolidState sh = s;
+      if (phys_->options().traceSource) {
+        const ConstView cr = (*carried_)[l].constView();
+        for (int c = 0; c < 9; ++c) sh.Fp.data()[c] += 0.5 * dt * cr(i, j, k, solid::CH + c);
+        sh.kappa += 0.5 * dt * cr(i, j, k, solid::CK);
+      }
+      Mat3 sigma;
+      try {
+        sigma = phys_->model().stress(sh);
+      } catch (const RunError&) {
+        sigma = phys_->model().stress(s);  // a state the model refuses: the source is dropped
+      }
       const materials::AcousticModes m = phys_->model().acousticModes(s, n);
       solid::AcousticSide a;
       a.rho = s.rho;
@@ -101,6 +115,21 @@ class PhysicsPhase final : public MaterialPhase<D> {
       f.p = qv(i, j, k, fluid::QPRES);
       f.Q = qv(i, j, k, fluid::QQ);
       f.ks = av(i, j, k, fluid::AKS);
+      // §5.3.3 (end): the state advanced by Δt/2 of the reaction (eq. 106), dQ of the
+      // chemical energy into 𝓔 at fixed ρ — when the fluid's tracing adds that half step
+      // too (fluid.trace_reaction), so that the interface and the faces next to it are
+      // centred alike (a uniform burning gas then stays uniform at a wall).
+      if (phys_->options().traceReaction) {
+        const materials::FluidEos& eos = phys_->eos();
+        const Real e = f.rhoe / f.rho;
+        const Real dQ = f.Q > 0 ? std::min(f.Q, eos.reactionRate(f.rho, e) * 0.5 * dt) : Real(0);
+        if (dQ > 0) {
+          f.Q -= dQ;
+          f.rhoe = f.rho * (e + dQ);
+          f.p = eos.pressure(f.rho, e + dQ);
+          f.ks = eos.bulkModulus(f.rho, e + dQ);
+        }
+      }
       return fluidSide(f);
     }
   }

@@ -58,8 +58,9 @@ struct CellMasks {
   /// Physics' absentState), and the fluxes of every face with an absent side are 0.
   /// The caller marks `firstOrder` the cells whose stencils reach absent cells.
   ConstView present;
-  /// Where the traced states drop to first order: q at every face of the cell is the
-  /// cell value (paper, end of §4.2: next to extended data); on the box grown by 1.
+  /// Where the traced states drop to first order: χ = 0, so q at every face of the cell
+  /// is the cell value plus the tracing's half-step source, if the Physics has one (paper,
+  /// end of §4.2: next to extended data); on the box grown by 1.
   ConstView firstOrder;
 };
 

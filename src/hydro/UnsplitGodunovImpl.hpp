@@ -126,25 +126,23 @@ void UnsplitGodunov<D, Physics>::primitivesAndTrace(const Box<D>& valid, ConstVi
           i = e + 1;
         }
   }
-  // Step 2. The flattening coefficient χ on the cells that are traced (eqs. 74–78).
+  // Step 2. The flattening coefficient χ on the cells that are traced (eqs. 74–78); 0
+  // where the caller asks for first order, so that the traced states there are the
+  // cell's own plus the half-step source of the tracing (eqs. 86, 136: the centring in
+  // time, which first order in space keeps).
   phys_.template flattening<D>(c1, q, a, ws_.chi.view());
+  if (masks.firstOrder.p) {
+    const View chi = ws_.chi.view();
+    forEachCell(c1, [&](int i, int j, int k) {
+      if (masks.firstOrder(i, j, k) != 0) chi(i, j, k) = 0;
+    });
+  }
   timers_.primitives += sw.lap();
   // Step 3. Traced face states of every direction on the cells of valid grown by one
   // (eqs. 64–90): the q_L, q_R of eq. (54).
   for (int d = 0; d < D; ++d)
     if (allDirections || d == onlyDir)
       phys_.template trace<D>(d, c1, dt, dx[d], q, a, ws_.chi.view(), carried, ws_.qm[d].view(), ws_.qp[d].view());
-  // Step 4. First order where asked: every face state of the cell is the cell value.
-  if (masks.firstOrder.p) {
-    forEachCell(c1, [&](int i, int j, int k) {
-      if (masks.firstOrder(i, j, k) == 0) return;
-      for (int d = 0; d < D; ++d) {
-        if (!(allDirections || d == onlyDir)) continue;
-        const View qm = ws_.qm[d].view(), qp = ws_.qp[d].view();
-        for (int n = 0; n < NP; ++n) qm(i, j, k, n) = qp(i, j, k, n) = q(i, j, k, n);
-      }
-    });
-  }
   timers_.tracing += sw.lap();
 }
 

@@ -286,11 +286,10 @@ struct GasWall {
   std::unique_ptr<CoupledLevel<1>> level;
 
   GasWall(int n, int maxBox, const materials::GasParams& gp, const Real* q, Real x0,
-          const std::array<std::array<BCKind, 2>, 1>& kinds)
+          const std::array<std::array<BCKind, 2>, 1>& kinds, fluid::FluidOptions fo = {})
       : dom(Box<1>(IntVect<1>::zero(), IntVect<1>::uniform(n - 1)), {false}, {0.0}, {1.0 / n}),
         layout(dom, maxBox, 1),
-        fp(std::make_shared<const fluid::FluidPhysics>(std::make_shared<materials::ReactingIdealGas>(gp),
-                                                       fluid::FluidOptions{})) {
+        fp(std::make_shared<const fluid::FluidPhysics>(std::make_shared<materials::ReactingIdealGas>(gp), fo)) {
     auto g = std::make_unique<GasPhase>(layout, fp, kinds);
     gas = g.get();
     std::array<CoupledPhase<1>, 2> phases;
@@ -444,7 +443,12 @@ TEST_CASE("coupled 1D: a reacting gas at rest against a wall burns at the rate o
   // uniform and eq. (106) integrates exactly, Q(t) = Q₀ − Q̇₀ t, in every cell the gas
   // holds — the cut cell too, whose source the coupled step applies before the
   // redistribution (eq. 159). ρE is unchanged by the reaction (E includes Q), so the
-  // ledger holds to round-off.
+  // ledger holds to round-off. And the wall's impulse Σ P* Δt (the momentum the gas gave
+  // through its interface) tells how the interface problem is centred: P rises linearly,
+  // P(t) = (γ − 1)ρ(𝓔₀ + Q̇₀t); with the tⁿ states (the default, fluid.trace_reaction off)
+  // the sum falls short of ∫P dt by ½(γ − 1)ρQ̇₀ Σ Δt²; with the half step of the reaction
+  // in the tracing and in the interface problem's side (§5.3.3) each step's P* is P at
+  // mid-step and the sum is ∫P dt to round-off.
   const int n = 50;
   const std::array<std::array<BCKind, 2>, 1> kinds{{{BCKind::Reflecting, BCKind::Outflow}}};
   materials::GasParams gp = materials::pbx9404LikeGas();
@@ -453,36 +457,46 @@ TEST_CASE("coupled 1D: a reacting gas at rest against a wall burns at the rate o
   const materials::ReactingIdealGas eos(gp);
   REQUIRE(eos.reactionRate(rho, e) == gp.Qdot0);
   const Real q[fluid::kNumPrim] = {rho, 0, 0, 0, rho * e, eos.pressure(rho, e), Q0};
-  GasWall w(n, 16, gp, q, 0.5 + 2e-7 / n, kinds);  // 2e-7 of gas in cell n/2
-  CoupledLevel<1>& level = *w.level;
-  GasPhase* gas = w.gas;
-  const std::vector<Real> t0 = level.totals(0);
-  const Real t = 0.5;
-  Real time = 0;
-  int steps = 0;
-  while (time < t * (1 - 1e-12)) {
-    const Real dt = std::min(level.stableDt(0.7), t - time);
-    level.advance(dt);
-    time += dt;
-    ++steps;
+  for (bool centred : {false, true}) {
+    fluid::FluidOptions fo;
+    fo.traceReaction = centred;
+    GasWall w(n, 16, gp, q, 0.5 + 2e-7 / n, kinds, fo);  // 2e-7 of gas in cell n/2
+    CoupledLevel<1>& level = *w.level;
+    GasPhase* gas = w.gas;
+    const std::vector<Real> t0 = level.totals(0);
+    const Real t = 0.5;
+    Real time = 0, sumDt2 = 0;
+    int steps = 0;
+    while (time < t * (1 - 1e-12)) {
+      const Real dt = std::min(level.stableDt(0.7), t - time);
+      level.advance(dt);
+      time += dt;
+      sumDt2 += dt * dt;
+      ++steps;
+    }
+    REQUIRE(steps > 10);
+    Real worst = 0;
+    int cells = 0;
+    for (int l = 0; l < level.fractions().numLocal(); ++l) {
+      const ConstView L = level.fractions()[l].constView(), G = gas->U()[l].constView();
+      forEachCell(level.fractions().validBox(l), [&](int i, int, int) {
+        if (!(L(i, 0, 0, 0) > 0)) return;
+        ++cells;
+        worst = std::max(worst, std::fabs(G(i, 0, 0, fluid::URHOQ) / G(i, 0, 0, fluid::URHO) - (Q0 - gp.Qdot0 * t)));
+      });
+    }
+    INFO((centred ? "centred" : "at t^n") << ": " << steps << " steps, " << cells
+                                          << " gas cells: largest |Q - (Q0 - Qdot0 t)| " << worst);
+    CHECK(cells == n / 2 + 1);
+    CHECK(worst <= 1e-12 * Q0);  // round-off of the steps' sums
+    const std::vector<Real> t1 = level.totals(0);
+    for (int c : {fluid::URHO, fluid::UENER})
+      CHECK(std::fabs(t1[c] - (t0[c] - level.boundaryOutflow(0)[c] - level.interfaceOutflow(0)[c])) <= 1e-13 * t0[c]);
+    const Real exact = (gp.gamma - 1) * rho * (e * t + 0.5 * gp.Qdot0 * t * t);
+    const Real expected = centred ? exact : exact - 0.5 * (gp.gamma - 1) * rho * gp.Qdot0 * sumDt2;
+    INFO("wall impulse " << level.interfaceOutflow(0)[fluid::UMX] << ", expected " << expected << ", exact " << exact);
+    CHECK(std::fabs(level.interfaceOutflow(0)[fluid::UMX] - expected) <= 1e-12 * exact);
   }
-  REQUIRE(steps > 10);
-  Real worst = 0;
-  int cells = 0;
-  for (int l = 0; l < level.fractions().numLocal(); ++l) {
-    const ConstView L = level.fractions()[l].constView(), G = gas->U()[l].constView();
-    forEachCell(level.fractions().validBox(l), [&](int i, int, int) {
-      if (!(L(i, 0, 0, 0) > 0)) return;
-      ++cells;
-      worst = std::max(worst, std::fabs(G(i, 0, 0, fluid::URHOQ) / G(i, 0, 0, fluid::URHO) - (Q0 - gp.Qdot0 * t)));
-    });
-  }
-  INFO(steps << " steps, " << cells << " gas cells: largest |Q - (Q0 - Qdot0 t)| " << worst);
-  CHECK(cells == n / 2 + 1);
-  CHECK(worst <= 1e-12 * Q0);  // round-off of the steps' sums
-  const std::vector<Real> t1 = level.totals(0);
-  for (int c : {fluid::URHO, fluid::UENER})
-    CHECK(std::fabs(t1[c] - (t0[c] - level.boundaryOutflow(0)[c] - level.interfaceOutflow(0)[c])) <= 1e-13 * t0[c]);
 }
 
 TEST_CASE("coupled: each material phase's modulus of eq. 26 (eqs. 154-156)", "[coupling][coupled]") {

@@ -287,10 +287,9 @@ TEST_CASE("hydro: masks: nothing is computed where a phase is absent, first orde
     forEachCell(first.box(), [&](int i, int j, int) { first(IntVect<2>::fromIJK(i, j, 0)) = 1; });
     ctu.computeFluxes(valid, run.U[0].constView(), dx, dt, masked, hydro::CellMasks{{}, first.constView()});
     fluid::FluidOptions o = run.phys.options();
-    // First order is the cell value itself at every face: no tracing, so no half-step
-    // body-force source either (eq. 86), which the Godunov reconstruction would add.
+    // First order is the cell value at every face plus the tracing's half-step source
+    // (here the body force, eq. 86): the Godunov reconstruction's face states, bitwise.
     o.reconstruction = fluid::Reconstruction::Godunov;
-    o.bodyForce.setZero();
     const fluid::FluidPhysics godunov(run.eos, o);
     hydro::UnsplitGodunov<2, fluid::FluidPhysics> ctu1(godunov);
     hydro::BoxFluxes<2> ref;
