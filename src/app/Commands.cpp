@@ -1,5 +1,6 @@
 #include "app/Commands.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -92,6 +93,18 @@ int main(int argc, char** argv) {
   check->add_option("--set", sets, "Override a deck key: --set key=value (repeatable)");
 
   CLI::App* ref = cli.add_subcommand("deck-reference", "Print every deck key as Markdown (docs/deck-reference.md)");
+
+  // A first word that is no option and no subcommand: say which it is and which there
+  // are (the parser alone reports "A subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::vector<std::string> names;
+    for (const CLI::App* sub : cli.get_subcommands({})) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      rootPrint(stderr, fmt::format("cesf: unknown subcommand \"{}\": allowed {}\n", word, fmt::join(names, ", ")));
+      return kExitBadInput;
+    }
+  }
 
   try {
     cli.parse(argc, argv);

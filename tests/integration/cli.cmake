@@ -9,6 +9,12 @@ foreach(deck ${CESF_BAD_DECKS})
             -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_bad_deck.cmake)
 endforeach()
 
+# An unknown subcommand is bad input (exit 2) and is named, with the ones there are.
+add_test(NAME cli_unknown_subcommand
+  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DARGS=frobnicate -DRC=2
+          "-DEXPECT=unknown subcommand \"frobnicate\": allowed run, check, deck-reference"
+          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_cli.cmake)
+
 # The good decks pass `cesf check`.
 file(GLOB CESF_GOOD_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/decks/good/*.toml ${CMAKE_SOURCE_DIR}/examples/*.toml
   ${CMAKE_SOURCE_DIR}/verification/*/*.toml)
