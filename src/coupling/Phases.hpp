@@ -119,16 +119,13 @@ class PhysicsPhase final : public MaterialPhase<D> {
       // chemical energy into 𝓔 at fixed ρ — when the fluid's tracing adds that half step
       // too (fluid.trace_reaction), so that the interface and the faces next to it are
       // centred alike (a uniform burning gas then stays uniform at a wall).
-      if (phys_->options().traceReaction) {
+      const Real e = f.rhoe / f.rho, dQ = phys_->tracedRelease(f.rho, e, f.Q, dt);
+      if (dQ > 0) {
         const materials::FluidEos& eos = phys_->eos();
-        const Real e = f.rhoe / f.rho;
-        const Real dQ = f.Q > 0 ? std::min(f.Q, eos.reactionRate(f.rho, e) * 0.5 * dt) : Real(0);
-        if (dQ > 0) {
-          f.Q -= dQ;
-          f.rhoe = f.rho * (e + dQ);
-          f.p = eos.pressure(f.rho, e + dQ);
-          f.ks = eos.bulkModulus(f.rho, e + dQ);
-        }
+        f.Q -= dQ;
+        f.rhoe = f.rho * (e + dQ);
+        f.p = eos.pressure(f.rho, e + dQ);
+        f.ks = eos.bulkModulus(f.rho, e + dQ);
       }
       return fluidSide(f);
     }
@@ -151,32 +148,23 @@ class PhysicsPhase final : public MaterialPhase<D> {
   }
 
   Mat3 stress(int l, int i, int j, int k) const override {
-    const ConstView u = U_[l].view();
     if constexpr (kSolid) {
       bool ok;
-      return phys_->model().stress(solid::detail::stateOf(u, i, j, k, ok));
+      return phys_->model().stress(solid::detail::stateOf(U_[l].view(), i, j, k, ok));
     } else {
-      materials::FluidConserved c;
-      c.rho = u(i, j, k, fluid::URHO);
-      c.mom = materials::Vec3(u(i, j, k, fluid::UMX), u(i, j, k, fluid::UMY), u(i, j, k, fluid::UMZ));
-      c.rhoE = u(i, j, k, fluid::UENER);
-      c.rhoQ = u(i, j, k, fluid::URHOQ);
-      return -materials::toPrimitive(phys_->eos(), c).p * Mat3::Identity();
+      return -materials::toPrimitive(phys_->eos(), fluidConserved(l, i, j, k)).p * Mat3::Identity();
     }
   }
 
   Real modulus(int l, int i, int j, int k) const override {
-    const ConstView u = U_[l].view();
     if constexpr (kSolid) {
       bool ok;
-      const materials::SolidState s = solid::detail::stateOf(u, i, j, k, ok);
+      const materials::SolidState s = solid::detail::stateOf(U_[l].view(), i, j, k, ok);
       if (!ok) throw RunError("coupled step: an inadmissible solid state where its modulus (eq. 155) is needed");
       return phys_->model().bulkModulus(s);  // eqs. (155)–(156)
     } else {
-      const Real rho = u(i, j, k, fluid::URHO);
-      const materials::Vec3 v = materials::Vec3(u(i, j, k, fluid::UMX), u(i, j, k, fluid::UMY), u(i, j, k, fluid::UMZ)) / rho;
-      const Real e = (u(i, j, k, fluid::UENER) - u(i, j, k, fluid::URHOQ)) / rho - 0.5 * v.squaredNorm();
-      return phys_->eos().bulkModulus(rho, e);  // eq. (154): ρc²
+      const materials::FluidConserved c = fluidConserved(l, i, j, k);
+      return phys_->eos().bulkModulus(c.rho, materials::internalEnergy(c));  // eq. (154): ρc²
     }
   }
 
@@ -205,6 +193,17 @@ class PhysicsPhase final : public MaterialPhase<D> {
   }
 
  private:
+  /// A fluid cell's conserved state (eq. 91).
+  materials::FluidConserved fluidConserved(int l, int i, int j, int k) const {
+    const ConstView u = U_[l].view();
+    materials::FluidConserved c;
+    c.rho = u(i, j, k, fluid::URHO);
+    c.mom = materials::Vec3(u(i, j, k, fluid::UMX), u(i, j, k, fluid::UMY), u(i, j, k, fluid::UMZ));
+    c.rhoE = u(i, j, k, fluid::UENER);
+    c.rhoQ = u(i, j, k, fluid::URHOQ);
+    return c;
+  }
+
   std::shared_ptr<const Physics> phys_;
   PhysBC<D> bc_, carriedBC_;
   LevelData<D> U_;

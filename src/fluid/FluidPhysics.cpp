@@ -4,6 +4,8 @@
 
 #include "fluid/FluidPhysics.hpp"
 
+#include "materials/IdealGas.hpp"
+
 #include <cmath>
 #include <experimental/simd>
 #include <vector>
@@ -12,6 +14,13 @@ namespace cesf::fluid {
 
 FluidPhysics::FluidPhysics(std::shared_ptr<const materials::FluidEos> eos, FluidOptions opt)
     : eos_(std::move(eos)), opt_(opt) {}
+
+Real FluidPhysics::tracedRelease(Real rho, Real e, Real Q, Real dt) const {
+  if (!opt_.traceReaction || !(Q > 0)) return 0;
+  const auto* gas = dynamic_cast<const materials::ReactingIdealGas*>(eos_.get());
+  if (!gas || !(gas->params().Qdot0 > 0)) return 0;
+  return gas->chemicalRelease(rho, e, Q, Real(0.5) * dt);
+}
 
 void FluidPhysics::primToCons(const Real* q, Real* U) const {
   const Real rho = q[QRHO];

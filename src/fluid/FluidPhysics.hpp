@@ -72,6 +72,11 @@ class FluidPhysics {
   void trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView q, ConstView a, ConstView chi,
              ConstView carried, View qm, View qp) const;
 
+  /// The chemical energy the tracing releases in its half step (the source of eq. 86):
+  /// ΔQ = min(Q, Q̇Δt/2) of eq. (106) with fluid.trace_reaction on a reacting gas, else 0.
+  /// The coupled step centres an interface problem's fluid side with the same ΔQ.
+  Real tracedRelease(Real rho, Real e, Real Q, Real dt) const;
+
   /// q → U for one state: ρ, ρv, ρ𝓔 + ½ρv·v + ρQ, ρQ (eq. 92).
   void primToCons(const Real* q, Real* U) const;
   /// The traced state q of a cell (auxiliaries a of that cell at tⁿ) after the conserved

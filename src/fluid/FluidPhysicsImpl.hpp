@@ -113,7 +113,7 @@ void FluidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
     const Real rho = q(i, j, k, QRHO), Q = q(i, j, k, QQ);
     if (react && Q > 0) {
       const Real e = q(i, j, k, QREINT) / rho;
-      dQ = gas->chemicalRelease(rho, e, Q, h);
+      dQ = tracedRelease(rho, e, Q, dt);  // the ΔQ the interface problems use too
       pRe = gas->dPdE(rho, e) / rho;  // (∂P/∂(ρ𝓔))_ρ
     }
     for (const View& s : {qm, qp}) {

@@ -199,13 +199,25 @@ TEST_CASE("coupled 1D: copper against vacuum conserves and converges to the exac
   CHECK(err[1] < err[0]);
 }
 
+namespace {
+
+/// Copper at 0.2 km/s into the inert PBX-like gas at rest at 0.1 GPa, interface at
+/// x0 = 0.5 mm, and the exact solution.
+struct CopperIntoGas {
+  ref::MaterialSpec g = inertGasSpec();
+  ref::PointState cu = testing::copperAt(1.0, Vec3(0.2, 0, 0));
+  ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
+  ref::RiemannSolution exact = ref::solveRiemann(testing::copperSpec(), cu, g, gs, 0.5);
+};
+
+}  // namespace
+
 TEST_CASE("coupled 1D: copper striking an inert gas conserves the totals and follows the exact solution",
           "[coupling][coupled]") {
   // Copper at 0.2 km/s into the inert PBX-like gas at 0.1 GPa, interface at 0.5 mm, t = 0.05 µs.
-  const ref::MaterialSpec g = inertGasSpec();
-  const ref::PointState cu = testing::copperAt(1.0, Vec3(0.2, 0, 0));
-  const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
-  const ref::RiemannSolution exact = ref::solveRiemann(testing::copperSpec(), cu, g, gs, 0.5);
+  const CopperIntoGas pb;
+  const ref::PointState &cu = pb.cu, &gs = pb.gs;
+  const ref::RiemannSolution& exact = pb.exact;
   const Real t = 0.05;
   Real err[2];
   for (int k = 0; k < 2; ++k) {
@@ -241,9 +253,8 @@ TEST_CASE("coupled 1D: the solid-fluid problem mirrored gives the mirrored resul
   // is minus that of the mirror cell of the original run. Not bitwise (the frames of
   // eq. 123 for ±x and the order of the flux sums differ), but to round-off: a few ε of
   // the speed per step over the ~100 steps (measured 2e-15 km/s), bounded by 5e-13 of it.
-  const ref::MaterialSpec g = inertGasSpec();
-  const ref::PointState cu = testing::copperAt(1.0, Vec3(0.2, 0, 0));
-  const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
+  const CopperIntoGas pb;
+  const ref::PointState &cu = pb.cu, &gs = pb.gs;
   Problem a(100, 32, false, cu, gs, 0.5), b(100, 32, false, cu, gs, 0.5, true);
   a.run(0.03);
   b.run(0.03);
@@ -259,10 +270,9 @@ TEST_CASE("coupled 1D: with the velocity correction of eqs. 50-52 the solid-flui
   // The correction changes only extended cells (not counted in the totals): the ledger
   // holds as without it, and the error stays within the same bound (measured: 1.92e-4
   // against 1.85e-4 without at 200 cells).
-  const ref::MaterialSpec g = inertGasSpec();
-  const ref::PointState cu = testing::copperAt(1.0, Vec3(0.2, 0, 0));
-  const ref::PointState gs = ref::gasState(g.gas, 1.84, Vec3::Zero(), 0.1);
-  const ref::RiemannSolution exact = ref::solveRiemann(testing::copperSpec(), cu, g, gs, 0.5);
+  const CopperIntoGas pb;
+  const ref::PointState &cu = pb.cu, &gs = pb.gs;
+  const ref::RiemannSolution& exact = pb.exact;
   CoupledOptions withCorrection;
   withCorrection.velocityCorrection = true;
   Problem p(200, 32, false, cu, gs, 0.5, false, withCorrection);
