@@ -64,7 +64,7 @@ int cmdRun(const std::string& deckPath, const std::vector<std::string>& sets, st
   // Step 3. Run; a failed run keeps what it wrote and says why.
   const RunSummary s = runDeck(deck, opts);
   rootPrint(stdout, fmt::format("cesf: {} steps to t = {:.6g}{} in {:.3g} s ({:.3g} cell-updates/s); output in {}\n",
-                                s.steps, s.tFinal, s.status == "max_steps" ? " (stopped by run.max_steps)" : "",
+                                s.steps, s.tFinal, s.status == "stopped" ? " (stopped by run.max_steps before run.t_end)" : "",
                                 s.wallSeconds, s.cellUpdatesPerSecond(), outDir));
   return kExitOk;
 }

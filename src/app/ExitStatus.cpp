@@ -16,7 +16,10 @@ int guardedMain(const char* program, const std::function<int()>& body, bool root
     if (!rootOnlyInput || mpi::rank() == 0) std::fprintf(stderr, "%s: invalid input:\n%s\n", program, e.what());
     return kExitBadInput;
   } catch (const RunError& e) {
-    const std::string where = mpi::size() > 1 ? fmt::format(" on rank {}", mpi::rank()) : std::string();
+    // An error every rank holds (mpi::shareFailure names the rank it came from) is
+    // printed once; one of this rank's own, with the rank.
+    if (e.shared() && mpi::rank() != 0) return kExitRunFailed;
+    const std::string where = mpi::size() > 1 && !e.shared() ? fmt::format(" on rank {}", mpi::rank()) : std::string();
     std::fprintf(stderr, "%s: run failed%s: %s\n", program, where.c_str(), e.what());
     return kExitRunFailed;
   } catch (const std::exception& e) {

@@ -36,9 +36,25 @@ std::string jsonString(const std::string& s) {
 std::string jsonNumber(double x) { return std::isfinite(x) ? fmt::format("{:.17g}", x) : "null"; }
 }  // namespace
 
+std::string FailureRecord::json() const {
+  std::string s = "{";
+  s += fmt::format("\n    \"step\": {},\n    \"t\": {},\n    \"dt\": {},", step, jsonNumber(t), jsonNumber(dt));
+  s += fmt::format("\n    \"message\": {},\n    \"phase\": {},", jsonString(message),
+                   phase.empty() ? std::string("null") : jsonString(phase));
+  if (hasCell)
+    s += fmt::format("\n    \"cell\": [{}, {}, {}],\n    \"position\": [{}, {}, {}],", cell[0], cell[1], cell[2],
+                     jsonNumber(position[0]), jsonNumber(position[1]), jsonNumber(position[2]));
+  else
+    s += "\n    \"cell\": null,\n    \"position\": null,";
+  s += fmt::format("\n    \"state\": {},\n    \"plotfile\": {}\n  }}", state.empty() ? std::string("null") : jsonString(state),
+                   plotfile.empty() ? std::string("null") : jsonString(plotfile));
+  return s;
+}
+
 std::string RunSummary::json() const {
   std::string s = "{\n";
   s += fmt::format("  \"status\": {},\n", jsonString(status));
+  s += fmt::format("  \"failure\": {},\n", failure ? failure->json() : std::string("null"));
   s += fmt::format("  \"dim\": {},\n  \"ranks\": {},\n  \"cells\": {},\n", dim, ranks, cells);
   s += fmt::format("  \"steps\": {},\n  \"t_final\": {},\n", steps, jsonNumber(tFinal));
   s += fmt::format("  \"wall_seconds\": {},\n", jsonNumber(wallSeconds));

@@ -2,6 +2,8 @@
 /// \file Run.hpp
 /// \brief Running a validated deck: the output folder, the time loop, logs and summary.
 
+#include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,8 +29,29 @@ struct ConservedTotal {
 };
 
 /// What a run reports at its end (also written as summary.json).
+/// Where and when a run failed: written as "failure" in summary.json and at the end of
+/// run.log. The cell and position are those of the code that found the failure (a
+/// state that is not admissible, a face whose Riemann problem has no solution, a value
+/// that is not finite); a failure of the whole level (a ledger that does not balance)
+/// has none.
+struct FailureRecord {
+  long step = 0;          ///< the step that failed (1 = the first)
+  double t = 0, dt = 0;   ///< its start time and length (dt 0 if it failed before its length was known)
+  std::string message;    ///< the diagnosis, as on the terminal
+  std::string phase;      ///< "fluid", "solid", … ("" if not known)
+  bool hasCell = false;
+  std::array<int, 3> cell{0, 0, 0};             ///< global index (unused directions 0)
+  std::array<double, 3> position{0, 0, 0};      ///< the cell's centre [length]
+  std::string state;      ///< the cell's state in words
+  std::string plotfile;   ///< the plotfile of the failing state ("" if it could not be written)
+  std::string json() const;
+};
+
 struct RunSummary {
+  /// "ok"; "stopped" when run.max_steps ended the run before run.t_end; "failed" (with
+  /// `failure`) when a step went wrong.
   std::string status = "ok";
+  std::optional<FailureRecord> failure;
   long steps = 0;
   double tFinal = 0, wallSeconds = 0;
   long long cells = 0;

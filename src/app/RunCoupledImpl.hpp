@@ -6,6 +6,7 @@
 /// mixture's, and a per-phase ledger in summary.json.
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -142,9 +143,14 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
           const Real rho = u(i, j, k, 0);
           const materials::Vec3 v = m->velocity(l, i, j, k);
           if (a > 0) {
-            const materials::Mat3 sigma = m->stress(l, i, j, k);
-            sxx = sigma(0, 0);
-            pressure = -sigma.trace() / 3;
+            // A state without a stress (the state of a failed step) is plotted as NaN.
+            try {
+              const materials::Mat3 sigma = m->stress(l, i, j, k);
+              sxx = sigma(0, 0);
+              pressure = -sigma.trace() / 3;
+            } catch (const RunError&) {
+              sxx = pressure = std::numeric_limits<Real>::quiet_NaN();
+            }
           }
           // The mixture (cell averages over both phases) and the phase's own fields.
           P(i, j, k, 2) += a * rho;
@@ -260,7 +266,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
                                      step, t, r));
       },
       [&](long step, Real t, Real dt) {
-        fillPlot();
+        mpi::collectively(fillPlot);  // a state the plot cannot evaluate fails on every rank
         writeStepOutputs(out, plot, plotNames, step, t, dt, sum);
       },
       totals,

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -45,7 +46,13 @@ void fillPlotFields(const LevelData<D>& U, LevelData<D>& plot, const materials::
         v2 += v * v;
       }
       const Real e = u(i, j, k, UENER) / rho - 0.5 * v2 - u(i, j, k, URHOQ) / rho;
-      p(i, j, k, kNumCons + 3) = eos.pressure(rho, e);
+      // A state without a pressure (ρ ≤ 0 or 𝓔 < 0: the state of a failed step) is
+      // plotted with P = NaN; the next step's primitives stop the run there.
+      try {
+        p(i, j, k, kNumCons + 3) = eos.pressure(rho, e);
+      } catch (const RunError&) {
+        p(i, j, k, kNumCons + 3) = std::numeric_limits<Real>::quiet_NaN();
+      }
     });
   }
 }
@@ -72,7 +79,7 @@ RunSummary runFluid(const io::Deck& deck, const RunOptions& opts) {
   RunSummary sum = startSummary(layout);
   OutputSchedule out(deck, opts.outDir);
   auto writeOutputs = [&](long step, Real t, Real dt) {
-    fillPlotFields(U, plot, *eos);
+    mpi::collectively([&] { fillPlotFields(U, plot, *eos); });  // fails on every rank, or on none
     writeStepOutputs(out, plot, plotNames, step, t, dt, sum);
   };
   io::RunLog log(out.path("run.log"), opts.echoLog);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,8 +84,13 @@ class OutputSchedule {
  public:
   OutputSchedule(const io::Deck& deck, const std::string& dir);
   std::string path(const std::string& name) const { return (std::filesystem::path(dir_) / name).string(); }
-  std::string plotName(long step) const { return fmt::format("{}{:06d}.h5", prefix_, step); }
-  std::string lineOutName(long step) const { return fmt::format("lineout{:06d}.csv", step); }
+  std::string plotName(long step) const { return fmt::format("{}{:06d}{}.h5", prefix_, step, failed_ ? "_failed" : ""); }
+  std::string lineOutName(long step) const {
+    return fmt::format("lineout{:06d}{}.csv", step, failed_ ? "_failed" : "");
+  }
+  /// From now on the outputs are those of a failed step: `<prefix><step>_failed.h5` (and
+  /// `lineout<step>_failed.csv`), so that no good output of that step is overwritten.
+  void markFailed() { failed_ = true; }
   /// True after a step that ends a plot interval or crosses a multiple of plot_dt.
   bool plotDue(long step, double t);
   bool hasLineOut() const { return hasLine_; }
@@ -96,7 +102,7 @@ class OutputSchedule {
   std::string dir_, prefix_;
   long interval_ = 0;
   double plotDt_ = 0, nextPlot_ = 0;
-  bool hasLine_ = false;
+  bool hasLine_ = false, failed_ = false;
   std::array<Real, 3> start_{}, end_{};
   int npts_ = 0;
 };
@@ -134,45 +140,41 @@ std::vector<Real> conservedTotals(const LevelData<D>& ld) {
 /// Stops the run with a diagnosis if any valid value is not finite.
 template <int D>
 void checkFinite(const LevelData<D>& ld, const std::vector<std::string>& names, long step, double t) {
-  long bad = 0;
-  std::string where;
+  std::optional<RunError> bad;
   for (int l = 0; l < ld.numLocal() && !bad; ++l) {
     ConstView v = ld[l].view();
     for (int n = 0; n < ld.nComp() && !bad; ++n)
       forEachCell(ld.validBox(l), [&](int i, int j, int k) {
         if (!bad && !std::isfinite(v(i, j, k, n))) {
-          bad = 1;
-          where = fmt::format("{} = {} in cell ({}, {}, {}) of box {}", names[n], v(i, j, k, n), i, j, k,
-                              ld.globalIndex(l));
+          const std::string state = fmt::format("{} = {}", names[n], v(i, j, k, n));
+          bad.emplace(fmt::format("non-finite value after step {} (t = {:.6g}): {} in cell ({}, {}, {}) of box {}; "
+                                  "the outputs written before this step are intact",
+                                  step, t, state, i, j, k, ld.globalIndex(l)),
+                      cellSite("", i, j, k, state));
         }
       });
   }
-  if (mpi::allSumInt(bad) > 0)
-    throw RunError(fmt::format("non-finite value after step {} (t = {:.6g}){}{}; the outputs written before this "
-                               "step are intact",
-                               step, t, where.empty() ? "" : ": ", where));
+  mpi::shareFailure(bad ? &*bad : nullptr);
 }
 
 /// Stops the run with a diagnosis if component `comp` (named `name`) is not positive in
 /// some valid cell.
 template <int D>
 void checkPositive(const LevelData<D>& ld, int comp, const char* name, long step, double t) {
-  long bad = 0;
-  std::string where;
+  std::optional<RunError> bad;
   for (int l = 0; l < ld.numLocal() && !bad; ++l) {
     ConstView v = ld[l].view();
     forEachCell(ld.validBox(l), [&](int i, int j, int k) {
       if (!bad && !(v(i, j, k, comp) > 0)) {
-        bad = 1;
-        where = fmt::format("{} = {} in cell ({}, {}, {}) of box {}", name, v(i, j, k, comp), i, j, k,
-                            ld.globalIndex(l));
+        const std::string state = fmt::format("{} = {}", name, v(i, j, k, comp));
+        bad.emplace(fmt::format("{} not positive after step {} (t = {:.6g}): {} in cell ({}, {}, {}) of box {}; the "
+                                "outputs written before this step are intact",
+                                name, step, t, state, i, j, k, ld.globalIndex(l)),
+                    cellSite("", i, j, k, state));
       }
     });
   }
-  if (mpi::allSumInt(bad) > 0)
-    throw RunError(fmt::format("{} not positive after step {} (t = {:.6g}){}{}; the outputs written before this "
-                               "step are intact",
-                               name, step, t, where.empty() ? "" : ": ", where));
+  mpi::shareFailure(bad ? &*bad : nullptr);
 }
 
 }  // namespace cesf::app

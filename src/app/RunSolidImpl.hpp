@@ -50,7 +50,7 @@ RunSummary runSolid(const io::Deck& deck, const RunOptions& opts) {
   RunSummary sum = startSummary(layout);
   OutputSchedule out(deck, opts.outDir);
   auto writeOutputs = [&](long step, Real t, Real dt) {
-    solid::fillPlotFields(U, plot, *model);
+    mpi::collectively([&] { solid::fillPlotFields(U, plot, *model); });  // fails on every rank, or on none
     writeStepOutputs(out, plot, plotNames, step, t, dt, sum);
   };
   io::RunLog log(out.path("run.log"), opts.echoLog);

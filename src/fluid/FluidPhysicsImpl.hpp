@@ -59,10 +59,13 @@ void FluidPhysics::primitivesWith(const Box<D>& cells, ConstView U, View q, View
     const Real u = U(i, j, k, UMX) * inv, v = U(i, j, k, UMY) * inv, w = U(i, j, k, UMZ) * inv;
     const Real Q = U(i, j, k, URHOQ) * inv;
     const Real e = U(i, j, k, UENER) * inv - 0.5 * (u * u + v * v + w * w) - Q;  // eq. (92)
-    if (!(rho > 0) || !std::isfinite(e) || !(e > 0))
-      throw RunError(fmt::format("fluid: invalid state in cell ({}, {}, {}): rho = {:.6g}, E = {:.6g}, "
-                                 "v = ({:.6g}, {:.6g}, {:.6g}), Q = {:.6g}, internal energy {:.6g}",
-                                 i, j, k, rho, U(i, j, k, UENER) * inv, u, v, w, Q, e));
+    if (!(rho > 0) || !std::isfinite(e) || !(e > 0)) {
+      const std::string state = fmt::format("rho = {:.6g}, E = {:.6g}, v = ({:.6g}, {:.6g}, {:.6g}), Q = {:.6g}, "
+                                            "internal energy {:.6g}",
+                                            rho, U(i, j, k, UENER) * inv, u, v, w, Q, e);
+      throw RunError(fmt::format("fluid: invalid state in cell ({}, {}, {}): {}", i, j, k, state),
+                     cellSite("fluid", i, j, k, state));
+    }
     const Real p = eos.pressure(rho, e);
     const Real c2 = eos.soundSpeedSquared(rho, e);
     q(i, j, k, QRHO) = rho;
@@ -179,10 +182,12 @@ Real FluidPhysics::maxRate(const Box<D>& cells, ConstView U, const std::array<Re
       v2 += v[c] * v[c];
     }
     const Real e = U(i, j, k, UENER) / rho - 0.5 * v2 - U(i, j, k, URHOQ) / rho;
-    if (!(rho > 0) || !(e > 0) || !std::isfinite(e))
-      throw RunError(fmt::format("fluid: invalid state in cell ({}, {}, {}) while computing the time step: "
-                                 "rho = {:.6g}, internal energy {:.6g}",
-                                 i, j, k, rho, e));
+    if (!(rho > 0) || !(e > 0) || !std::isfinite(e)) {
+      const std::string state = fmt::format("rho = {:.6g}, internal energy {:.6g}", rho, e);
+      throw RunError(fmt::format("fluid: invalid state in cell ({}, {}, {}) while computing the time step: {}", i,
+                                 j, k, state),
+                     cellSite("fluid", i, j, k, state));
+    }
     const Real c = std::sqrt(eos.soundSpeedSquared(rho, e));
     for (int d = 0; d < D; ++d) rate = std::max(rate, (std::fabs(v[d]) + c) / dx[d]);
   });

@@ -14,14 +14,13 @@
 #include "hydro/Physics.hpp"
 #include "hydro/StepTimers.hpp"
 #include "hydro/UnsplitGodunov.hpp"
+#include "parallel/Mpi.hpp"
 
 namespace cesf::hydro {
 
-/// Runs `f` on this rank; if it throws a RunError on any rank, every rank throws one
-/// (with this rank's message, or a pointer to the failing rank), so that no rank waits
-/// forever in the next collective.
-template <class F>
-void collectively(F&& f);
+/// mpi::collectively: `f` on this rank, and the lowest failing rank's RunError thrown on
+/// every rank if `f` threw on any.
+using mpi::collectively;
 
 /// A phase on one level of boxes.
 template <int D, class Physics>

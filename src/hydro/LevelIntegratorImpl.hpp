@@ -13,18 +13,6 @@
 
 namespace cesf::hydro {
 
-template <class F>
-void collectively(F&& f) {
-  std::string msg;
-  int bad = 0;
-  try {
-    f();
-  } catch (const RunError& e) {
-    msg = e.what();
-    bad = 1;
-  }
-  if (mpi::allSumInt(bad) > 0) throw RunError(bad ? msg : std::string("another rank failed (see its message)"));
-}
 
 namespace detail {
 

@@ -10,6 +10,9 @@
 /// qm row at (j, k): pointers, no gather.
 
 #include <algorithm>
+#include <array>
+
+#include <fmt/format.h>
 
 #include "core/Error.hpp"
 #include "hydro/UnsplitGodunov.hpp"
@@ -17,6 +20,42 @@
 namespace cesf::hydro {
 
 namespace detail {
+
+/// After `fluxRow` failed on a row of n faces (the first face's right cell `first`,
+/// normal d): solves face by face to find the failing one and throws the solver's error
+/// again with that face named (its right cell as the site; the left is first − e_d).
+/// Throws `e` itself if every face alone succeeds.
+template <class Physics, class RowsP, class RowsA, class RowsF>
+[[noreturn]] void locateFailedFace(const Physics& phys, int d, int n, const RowsP& qL, const RowsA& aL,
+                                   const RowsP& qR, const RowsA& aR, const RowsF& F, const RunError& e,
+                                   std::array<int, 3> first) {
+  for (int i = 0; i < n; ++i) {
+    RowsP ql, qr;
+    RowsA al, ar;
+    RowsF f;
+    for (std::size_t m = 0; m < ql.size(); ++m) {
+      ql[m] = qL[m] + i;
+      qr[m] = qR[m] + i;
+    }
+    for (std::size_t m = 0; m < al.size(); ++m) {
+      al[m] = aL[m] + i;
+      ar[m] = aR[m] + i;
+    }
+    for (std::size_t m = 0; m < f.size(); ++m) f[m] = F[m] + i;
+    try {
+      phys.fluxRow(d, 1, ql, al, qr, ar, f);
+    } catch (const RunError& one) {
+      std::array<int, 3> c = first;
+      c[0] += i;
+      const char* axis = "xyz";
+      throw RunError(fmt::format("the Riemann problem on the {}-face between cells ({}, {}, {}) and ({}, {}, {}): {}",
+                                 axis[d], c[0] - (d == 0), c[1] - (d == 1), c[2] - (d == 2), c[0], c[1], c[2],
+                                 one.what()),
+                     FailureSite{one.site().phase, true, c, one.site().state});
+    }
+  }
+  throw e;
+}
 
 /// Index of the ordered pair (d | e), d ≠ e, among the six of 3D.
 constexpr int pairIndex(int d, int e) { return 2 * d + (e > d ? e - 1 : e); }
@@ -221,8 +260,13 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
         }
         timers_.corrections += sw.lap();
       }
-      // Step 3. The Riemann solves of the row (eqs. 54, 55, 57).
-      phys_.fluxRow(d, n, qL, aL, qR, aR, Fr);
+      // Step 3. The Riemann solves of the row (eqs. 54, 55, 57). A solve that fails is
+      // found again face by face, so that the diagnosis names its face (no cost otherwise).
+      try {
+        phys_.fluxRow(d, n, qL, aL, qR, aR, Fr);
+      } catch (const RunError& e) {
+        detail::locateFailedFace(phys_, d, n, qL, aL, qR, aR, Fr, e, std::array<int, 3>{lo[0], j, k});
+      }
       // Step 4. No flux through a face with an absent side.
       if (masks.present.p)
         for (int i = 0; i < n; ++i)

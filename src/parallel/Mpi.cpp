@@ -82,6 +82,44 @@ long allSumInt(long x) {
   return r;
 }
 
+namespace {
+/// The bytes of `s` broadcast from rank `root` (collective).
+std::string broadcastString(std::string s, int root) {
+  long n = static_cast<long>(s.size());
+  MPI_Bcast(&n, 1, MPI_LONG, root, g_comm);
+  s.resize(static_cast<std::size_t>(n));
+  if (n > 0) MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, root, g_comm);
+  return s;
+}
+}  // namespace
+
+void shareFailure(const RunError* failed) {
+  // Step 1. The lowest failing rank, if any.
+  int mine = failed ? rank() : size(), first = mine;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, g_comm);
+  if (first == size()) return;
+  // Step 2. Its message and site, field by field (unit separators between them).
+  std::string enc;
+  if (failed) {
+    const FailureSite& s = failed->site();
+    enc = std::string(failed->what()) + '\x1f' + s.phase + '\x1f' + (s.hasCell ? "1" : "0") + '\x1f' +
+          std::to_string(s.cell[0]) + '\x1f' + std::to_string(s.cell[1]) + '\x1f' + std::to_string(s.cell[2]) +
+          '\x1f' + s.state;
+  }
+  enc = broadcastString(enc, first);
+  std::vector<std::string> f;
+  std::size_t at = 0;
+  for (int i = 0; i < 6; ++i) {
+    const std::size_t e = enc.find('\x1f', at);
+    f.push_back(enc.substr(at, e - at));
+    at = e + 1;
+  }
+  f.push_back(enc.substr(at));
+  FailureSite site{f[1], f[2] == "1", {std::stoi(f[3]), std::stoi(f[4]), std::stoi(f[5])}, f[6]};
+  const std::string where = size() > 1 ? " (on rank " + std::to_string(first) + ")" : std::string();
+  throw RunError(f[0] + where, std::move(site), true);
+}
+
 std::vector<Real> orderedSum(const std::vector<int>& ids, const std::vector<std::vector<Real>>& values,
                              int nItems, int width) {
   CESF_REQUIRE(ids.size() == values.size(), "orderedSum: ids and values differ in length");

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "core/Error.hpp"
 #include "core/Real.hpp"
 
 namespace cesf::mpi {
@@ -39,6 +40,23 @@ Real allMin(Real x);
 Real allMax(Real x);
 /// Global sum of an integer (exact, so deterministic).
 long allSumInt(long x);
+
+/// If any rank fails (`failed`), every rank throws the lowest failing rank's `error`
+/// (message and site), marked shared; otherwise returns. Collective.
+void shareFailure(const RunError* failed);
+
+/// Runs `f` on this rank; if it throws a RunError on any rank, every rank throws the
+/// lowest failing rank's error (message and site, shareFailure), so that no rank waits
+/// forever in the next collective and the root can write the failure record. Collective.
+template <class F>
+void collectively(F&& f) {
+  try {
+    f();
+  } catch (const RunError& e) {
+    shareFailure(&e);
+  }
+  shareFailure(nullptr);
+}
 
 /// Deterministic global sum of per-item partial values: `values[i]` is the
 /// contribution of global item `ids[i]` (e.g. a box number) owned by this rank;

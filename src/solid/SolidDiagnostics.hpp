@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,14 @@ void fillPlotFields(const LevelData<D>& U, LevelData<D>& plot, const materials::
     forEachCell(U.validBox(l), [&](int i, int j, int k) {
       for (int n = 0; n < kNumCons; ++n) p(i, j, k, n) = u(i, j, k, n);
       const materials::SolidState s = materials::toPrimitive(conservedFrom(&u(i, j, k, 0), u.sn));
-      const materials::Mat3 sig = m.stress(s);
+      // A state without a stress (det g ≤ 0, 𝓔 out of range: the state of a failed step)
+      // is plotted with NaN stresses; the next step's primitives stop the run there.
+      materials::Mat3 sig;
+      try {
+        sig = m.stress(s);
+      } catch (const RunError&) {
+        sig.setConstant(std::numeric_limits<Real>::quiet_NaN());
+      }
       Real* out = &p(i, j, k, kNumCons);
       const std::ptrdiff_t st = p.sn;
       const Real vals[13] = {s.v(0),    s.v(1),    s.v(2),    -sig.trace() / 3,       sig(0, 0),

@@ -175,15 +175,18 @@ void SolidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a) 
   forEachCell(cells, [&](int i, int j, int k) {
     bool ok;
     const materials::SolidState s = detail::stateOf(U, i, j, k, ok);
-    if (!ok || !(s.g.determinant() > 0) || !std::isfinite(s.e))
-      throw RunError(fmt::format("solid: invalid state in cell ({}, {}, {}): rho = {:.6g}, det g = {:.6g}, "
-                                 "internal energy {:.6g}",
-                                 i, j, k, U(i, j, k, URHO), s.g.determinant(), s.e));
+    if (!ok || !(s.g.determinant() > 0) || !std::isfinite(s.e)) {
+      const std::string state = fmt::format("rho = {:.6g}, det g = {:.6g}, internal energy {:.6g}", U(i, j, k, URHO),
+                                            s.g.determinant(), s.e);
+      throw RunError(fmt::format("solid: invalid state in cell ({}, {}, {}): {}", i, j, k, state),
+                     cellSite("solid", i, j, k, state));
+    }
     Real* ac = &a(i, j, k, 0);
     try {
       solidAux(m, s, D, ac, a.sn);
     } catch (const RunError& e) {
-      throw RunError(fmt::format("solid: cell ({}, {}, {}) with {}: {}", i, j, k, detail::describe(s), e.what()));
+      throw RunError(fmt::format("solid: cell ({}, {}, {}) with {}: {}", i, j, k, detail::describe(s), e.what()),
+                     cellSite("solid", i, j, k, detail::describe(s)));
     }
     Real* qc = &q(i, j, k, 0);
     storePrimitive(s, loadVec3(ac + ASIG * a.sn, a.sn), qc, q.sn);
@@ -323,7 +326,8 @@ void SolidPhysics::sources(const Box<D>& cells, ConstView /*U0*/, View U1, Real 
     try {
       r = m.plasticReturn(s);
     } catch (const RunError& e) {
-      throw RunError(fmt::format("solid: plastic return failed in cell ({}, {}, {}): {}", i, j, k, e.what()));
+      throw RunError(fmt::format("solid: plastic return failed in cell ({}, {}, {}): {}", i, j, k, e.what()),
+                     cellSite("solid", i, j, k, detail::describe(s)));
     }
     // Step 3. Store g, ρFᵖ, ρκ, and the rates h = ΔFᵖ/Δt, K = Δκ/Δt for the next tracing.
     for (int c = 0; c < 9; ++c) {
@@ -362,7 +366,8 @@ Real SolidPhysics::maxRate(const Box<D>& cells, ConstView U, const std::array<Re
     if (!ok || !(s.g.determinant() > 0))
       throw RunError(fmt::format("solid: invalid state in cell ({}, {}, {}) while computing the time step: "
                                  "rho = {:.6g}",
-                                 i, j, k, U(i, j, k, URHO)));
+                                 i, j, k, U(i, j, k, URHO)),
+                     cellSite("solid", i, j, k, fmt::format("rho = {:.6g}", U(i, j, k, URHO))));
     for (int d = 0; d < D; ++d) {
       Vec3 n = Vec3::Zero();
       n(d) = 1;
@@ -371,7 +376,8 @@ Real SolidPhysics::maxRate(const Box<D>& cells, ConstView U, const std::array<Re
         md = m.acousticModes(s, n);
       } catch (const RunError& e) {
         throw RunError(fmt::format("solid: the time step: cell ({}, {}, {}) with {}: {}", i, j, k,
-                                   detail::describe(s), e.what()));
+                                   detail::describe(s), e.what()),
+                       cellSite("solid", i, j, k, detail::describe(s)));
       }
       rate = std::max(rate, (std::fabs(s.v(d)) + md.speeds(0)) / dx[d]);
     }

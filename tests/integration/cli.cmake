@@ -15,8 +15,9 @@ add_test(NAME cli_unknown_subcommand
           "-DEXPECT=unknown subcommand \"frobnicate\": allowed run, check, deck-reference"
           -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_cli.cmake)
 
-# The good decks pass `cesf check`.
-file(GLOB CESF_GOOD_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/decks/good/*.toml ${CMAKE_SOURCE_DIR}/examples/*.toml
+# The good decks pass `cesf check` (the failing ones too: their input is valid).
+file(GLOB CESF_GOOD_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/decks/good/*.toml
+  ${CMAKE_SOURCE_DIR}/tests/decks/failing/*.toml ${CMAKE_SOURCE_DIR}/examples/*.toml
   ${CMAKE_SOURCE_DIR}/verification/*/*.toml)
 list(FILTER CESF_GOOD_DECKS EXCLUDE REGEX ".*/verify\\.toml$")  # problem files, not decks
 foreach(deck ${CESF_GOOD_DECKS})
@@ -106,3 +107,14 @@ foreach(np 1 2)
             -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_bad_out.cmake)
   set_tests_properties(cli_bad_out_np${np} PROPERTIES TIMEOUT 60 PROCESSORS ${np} ENVIRONMENT "${CESF_MPIEXEC_ENV}")
 endforeach()
+
+# A run that fails (tests/decks/failing/fluid_vacuum.toml: a cell empties) leaves its
+# record on one rank and on two (summary.json "failed" with step, time, cell, position,
+# phase, state; run.log; the failing state's plotfile; the terminal once), the same on
+# both rank counts; run.max_steps before t_end is "stopped". The timeout turns a rank
+# that waits for a failed one into a failure.
+add_test(NAME cli_failed_run_record
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_failed_run.py $<TARGET_FILE:cesf>
+          ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/decks/failing/fluid_vacuum.toml
+          ${CMAKE_SOURCE_DIR}/verification/shock-tubes/sod.toml ${CMAKE_BINARY_DIR}/test-failed-run)
+set_tests_properties(cli_failed_run_record PROPERTIES TIMEOUT 240 PROCESSORS 2 ENVIRONMENT "${CESF_MPIEXEC_ENV}")

@@ -19,7 +19,7 @@ def main():
     assert r.returncode == 0, f"the run failed (exit {r.returncode})"
     with open(os.path.join(work, "summary.json")) as f:
         s = json.load(f)
-    assert s["status"] == "max_steps", s["status"]  # t_end is far: run.max_steps ends these runs
+    assert s["status"] == "stopped", s["status"]  # t_end is far: run.max_steps ends these runs
     assert s["steps"] == 10000, f"{s['steps']} steps, expected 10^4"
     m = {k: v for k, v in s["metrics"].items() if k.startswith("constraint.") and k.endswith("_max")}
     assert len(m) == 3, m

@@ -261,11 +261,14 @@ kind = "riemann"
   CHECK(msg.find("eigenvalue") != std::string::npos);  // what went wrong
   // The plotfiles written before the failure are whole (written to a temporary name and
   // renamed): the last one reads back with every field and its step.
-  std::vector<std::string> plots;
+  // The failing state has a plotfile of its own (plt<step>_failed.h5, stresses NaN where
+  // the state has none), and summary.json the failure record.
+  std::vector<std::string> plots, failed;
   for (const auto& f : std::filesystem::directory_iterator(dir)) {
     const std::string name = f.path().filename().string();
     CHECK(name.find(".tmp") == std::string::npos);
-    if (name.rfind("plt", 0) == 0) plots.push_back(f.path().string());
+    if (name.rfind("plt", 0) != 0) continue;
+    (name.find("_failed") != std::string::npos ? failed : plots).push_back(f.path().string());
   }
   std::sort(plots.begin(), plots.end());
   REQUIRE(plots.size() >= 2);
@@ -273,5 +276,12 @@ kind = "riemann"
   CHECK(last.iteration > 0);
   CHECK(last.iteration % 5 == 0);
   CHECK(last.components.size() == solid::conservedNames().size() + solid::derivedNames().size());
+  REQUIRE(failed.size() == 1);
+  CHECK(io::readPlotfile(failed[0]).iteration > last.iteration);
+  std::ifstream sj(dir + "/summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(sj)), std::istreambuf_iterator<char>());
+  CHECK(summary.find("\"status\": \"failed\"") != std::string::npos);
+  CHECK(summary.find("\"phase\": \"solid\"") != std::string::npos);
+  CHECK(summary.find("\"cell\": [") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
