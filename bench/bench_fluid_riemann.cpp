@@ -7,9 +7,13 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "fluid/riemann/ColellaGlaz.hpp"
+#include "fluid/riemann/ExactIdealGas.hpp"
+#include "fluid/riemann/HLLC.hpp"
 #include "fluid/riemann/RiemannSolvers.hpp"
 
 using namespace cesf;
@@ -67,9 +71,12 @@ Problems problems(int kind) {
   return v;
 }
 
-/// Solves per second of solver S over the problem set state.range(0); the mean
-/// iteration count of the iterative solvers as a counter.
-void runRiemann(benchmark::State& state, RiemannSolver S) {
+/// Solves per second of the registered solver `name` over the problem set
+/// state.range(0), through its registry entry (one indirect call per face, as the driver
+/// makes for a solver without a row kernel); the mean iteration count of the iterative
+/// solvers as a counter.
+void runRiemann(benchmark::State& state, const char* name) {
+  const RiemannSolverEntry& S = riemannSolver(name);
   const Problems v = problems(static_cast<int>(state.range(0)));
   std::size_t i = 0;
   for (auto _ : state) {
@@ -77,20 +84,23 @@ void runRiemann(benchmark::State& state, RiemannSolver S) {
     benchmark::DoNotOptimize(solveFace(S, L, R));
   }
   state.SetItemsProcessed(static_cast<long>(state.iterations()));
-  if (S != RiemannSolver::HLLC) {
+  const std::string n = name;
+  if (n == "colella-glaz" || n == "exact") {
     double its = 0;
     for (const auto& [L, R] : v)
-      its += S == RiemannSolver::ColellaGlaz ? colellaGlazStar(L, R).iterations : exactIdealGasStar(L, R).iterations;
+      its += n == "colella-glaz" ? colellaGlazStar(L, R).iterations : exactIdealGasStar(L, R).iterations;
     state.counters["iters"] = its / static_cast<double>(v.size());
   }
 }
 
 /// Colella–Glaz (two-shock secant iteration, fan sampling, flux).
-void BM_RiemannColellaGlaz(benchmark::State& state) { runRiemann(state, RiemannSolver::ColellaGlaz); }
+void BM_RiemannColellaGlaz(benchmark::State& state) { runRiemann(state, "colella-glaz"); }
 /// HLLC with Einfeldt wave speeds.
-void BM_RiemannHLLC(benchmark::State& state) { runRiemann(state, RiemannSolver::HLLC); }
+void BM_RiemannHLLC(benchmark::State& state) { runRiemann(state, "hllc"); }
 /// Exact polytropic solver (Newton to round-off, sampling at ξ = 0).
-void BM_RiemannExact(benchmark::State& state) { runRiemann(state, RiemannSolver::Exact); }
+void BM_RiemannExact(benchmark::State& state) { runRiemann(state, "exact"); }
+/// Rusanov (one wave speed, no iteration).
+void BM_RiemannRusanov(benchmark::State& state) { runRiemann(state, "rusanov"); }
 
 /// Faces per second of the row solvers (colellaGlazRow, hllcRow: SIMD lanes, the same
 /// bits as the face solvers) over the 256 problems of a set laid out as one row.
@@ -133,5 +143,6 @@ BENCHMARK(BM_RiemannHLLCRow)->ArgName("mix")->DenseRange(0, 3);
 BENCHMARK(BM_RiemannColellaGlaz)->ArgName("mix")->DenseRange(0, 3);
 BENCHMARK(BM_RiemannHLLC)->ArgName("mix")->DenseRange(0, 3);
 BENCHMARK(BM_RiemannExact)->ArgName("mix")->DenseRange(0, 3);
+BENCHMARK(BM_RiemannRusanov)->ArgName("mix")->DenseRange(0, 3);
 
 }  // namespace

@@ -158,6 +158,18 @@ class DeformationField final : public VelocityField {
 
 }  // namespace
 
+Registry<AnalyticFieldEntry>& analyticFields() {
+  static Registry<AnalyticFieldEntry> r(
+      "analytic field",
+      {
+          {"single-vortex", "LeVeque's swirl on the unit square",
+           [](Real T) { return std::make_unique<SingleVortexField>(T); }},
+          {"deformation", "LeVeque's 3D deformation flow in the unit cube (zero on z = 0)",
+           [](Real T) { return std::make_unique<DeformationField>(T); }},
+      });
+  return r;
+}
+
 std::unique_ptr<VelocityField> makeVelocityField(const VelocitySpec& s) {
   for (int a = 0; a < 3; ++a)
     if (!std::isfinite(s.value[a]) || !std::isfinite(s.center[a]) || !std::isfinite(s.omega[a]))
@@ -167,9 +179,7 @@ std::unique_ptr<VelocityField> makeVelocityField(const VelocitySpec& s) {
   if (s.kind == "analytic") {
     if (!(s.period > 0) || !std::isfinite(s.period))
       throw InputError("velocity: analytic field \"" + s.name + "\" needs period > 0");
-    if (s.name == "single-vortex") return std::make_unique<SingleVortexField>(s.period);
-    if (s.name == "deformation") return std::make_unique<DeformationField>(s.period);
-    throw InputError("velocity: unknown analytic field \"" + s.name + "\": allowed single-vortex, deformation");
+    return analyticFields().get(s.name).make(s.period);
   }
   throw InputError("velocity: unknown kind \"" + s.kind + "\": allowed uniform, rotation, analytic");
 }

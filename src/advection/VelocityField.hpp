@@ -4,10 +4,12 @@
 /// volume-of-fluid tests with prescribed face velocities, paper §3.2, Fig. 5).
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "core/Real.hpp"
+#include "core/Registry.hpp"
 
 namespace cesf::advection {
 
@@ -72,6 +74,18 @@ class VelocityField {
   /// The vector potential at x. Throws LogicError if none.
   virtual std::array<Real, 3> vectorPotential(const std::array<Real, 3>& x, Real t) const;
 };
+
+/// A named analytic field (`kind = "analytic"`, `name = ...`): one line about it and its
+/// factory from the period T. A new field is its class and one entry in analyticFields()
+/// (VelocityField.cpp).
+struct AnalyticFieldEntry {
+  std::string name;
+  std::string description;
+  std::function<std::unique_ptr<VelocityField>(Real period)> make;
+};
+
+/// Every analytic field, in the order of the deck reference.
+Registry<AnalyticFieldEntry>& analyticFields();
 
 /// Builds the field a spec describes; throws cesf::InputError naming the problem
 /// (unknown kind or analytic name, non-positive period).

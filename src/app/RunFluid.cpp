@@ -10,7 +10,7 @@ namespace cesf::app {
 fluid::FluidOptions fluidOptions(const io::Deck& deck) {
   fluid::FluidOptions o;
   o.reconstruction = fluid::parseReconstruction(deck.getString("fluid.reconstruction"));
-  o.riemann = fluid::parseRiemannSolver(deck.getString("fluid.riemann_solver"));
+  o.riemann = &fluid::riemannSolver(deck.getString("fluid.riemann_solver"));
   o.flattening.enabled = deck.getBool("fluid.flattening");
   o.split = deck.getBool("fluid.split");
   const auto g = deck.getReals("fluid.body_force");

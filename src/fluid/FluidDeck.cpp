@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "fluid/Reconstruction.hpp"
+#include "fluid/riemann/RiemannSolvers.hpp"
 #include "io/DeckSchema.hpp"
 
 namespace cesf::fluid {
@@ -39,14 +41,13 @@ void registerFluidKeys(io::Schema& s) {
                                        "a Riemann solver, §4.2 (run.physics = \"fluid\").",
                                 io::Presence::Optional);
   f.add(KeySpec::string("material", "the [[material]] of the gas (a fluid model)").required());
-  f.add(KeySpec::string("reconstruction", "ppm: piecewise parabolic (§4.2.2); plm: piecewise linear; godunov: "
-                                          "first order")
+  f.add(KeySpec::string("reconstruction", "reconstruction of the predictor states")
             .byDefault(std::string("ppm"))
-            .oneOf({"ppm", "plm", "godunov"}));
-  f.add(KeySpec::string("riemann_solver", "face Riemann solver: Colella-Glaz two-shock (general EOS), HLLC, or "
-                                          "exact (ideal gas)")
+            .fromRegistry(fluidReconstructions()));
+  // The names and their descriptions from the registry (RiemannSolvers.cpp).
+  f.add(KeySpec::string("riemann_solver", "face Riemann solver")
             .byDefault(std::string("colella-glaz"))
-            .oneOf({"colella-glaz", "hllc", "exact"}));
+            .fromRegistry(riemannSolvers()));
   f.add(KeySpec::boolean("flattening", "multidimensional flattening of eqs. (74)-(78) near strong shocks")
             .byDefault(true));
   f.add(KeySpec::boolean("split", "dimensionally split sweeps instead of the unsplit CTU (for comparisons)")

@@ -192,7 +192,7 @@ void FluidPhysics::flux(int d, const Real* qL, const Real* aL, const Real* qR, c
   // Step 1. The two states in the face frame: normal d, tangential d+1, d+2 (cyclic).
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
   // Step 2. The Riemann solve and the flux back in the global frame.
-  globalFlux(d, t1, t2, solveFace(opt_.riemann, faceState(d, t1, t2, qL, aL), faceState(d, t1, t2, qR, aR)), F);
+  globalFlux(d, t1, t2, solveFace(*opt_.riemann, faceState(d, t1, t2, qL, aL), faceState(d, t1, t2, qR, aR)), F);
 }
 
 void FluidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
@@ -212,17 +212,10 @@ void FluidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, cons
   const FaceStateRows l{qL[QRHO], qL[QU + d], qL[QU + t1], qL[QU + t2], qL[QREINT], qL[QPRES], qL[QQ], ksL};
   const FaceStateRows r{qR[QRHO], qR[QU + d], qR[QU + t1], qR[QU + t2], qR[QREINT], qR[QPRES], qR[QQ], ksR};
   const FaceFluxRows f{{F[URHO], F[UMX + d], F[UMX + t1], F[UMX + t2], F[UENER], F[URHOQ]}};
-  switch (opt_.riemann) {
-    case RiemannSolver::ColellaGlaz:
-      return colellaGlazRow(n, l, r, f, ksR + n);
-    case RiemannSolver::HLLC:
-      return hllcRow(n, l, r, f);
-    // The exact solver iterates per face: face by face, inlined in its loop.
-    case RiemannSolver::Exact:
-      return fluxRowWith(d, n, qL, aL, qR, aR, F,
-                         [](const FaceState& a, const FaceState& b) { return exactIdealGasFlux(a, b); });
-  }
-  throw LogicError("FluidPhysics::fluxRow: invalid RiemannSolver value");
+  // The solver's row kernel if it has one (one call per row); else its face function
+  // face by face (an iterative solver, or a new one written for one face).
+  if (opt_.riemann->row) return opt_.riemann->row(n, l, r, f, ksR + n);
+  fluxRowWith(d, n, qL, aL, qR, aR, F, opt_.riemann->face);
 }
 
 }  // namespace cesf::fluid

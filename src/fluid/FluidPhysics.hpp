@@ -24,7 +24,8 @@ namespace cesf::fluid {
 /// Choices of the fluid integrator.
 struct FluidOptions {
   Reconstruction reconstruction = Reconstruction::PPM;  ///< §4.2.2 (PPM), or PLM, Godunov
-  RiemannSolver riemann = RiemannSolver::ColellaGlaz;   ///< face solver (Colella & Glaz 1985)
+  /// Face solver (registry entry, RiemannSolvers.hpp); Colella & Glaz (1985) by default.
+  const RiemannSolverEntry* riemann = &riemannSolver("colella-glaz");
   FlatteningParams flattening;                          ///< eqs. (74)–(78)
   materials::Vec3 bodyForce = materials::Vec3::Zero();  ///< acceleration g [mm/µs²] in G of eq. (63)
   /// Dimensionally split sweeps instead of the unsplit CTU (a comparison option, e.g. for

@@ -7,23 +7,14 @@
 
 namespace cesf::fluid {
 
-Reconstruction parseReconstruction(std::string_view name) {
-  if (name == "godunov") return Reconstruction::Godunov;
-  if (name == "plm") return Reconstruction::PLM;
-  if (name == "ppm") return Reconstruction::PPM;
-  throw InputError("unknown reconstruction \"" + std::string(name) + "\": allowed godunov, plm, ppm");
-}
-
-std::string_view reconstructionName(Reconstruction r) {
-  switch (r) {
-    case Reconstruction::Godunov:
-      return "godunov";
-    case Reconstruction::PLM:
-      return "plm";
-    case Reconstruction::PPM:
-      return "ppm";
-  }
-  return "unknown";
+Registry<OptionEntry<Reconstruction>>& fluidReconstructions() {
+  static Registry<OptionEntry<Reconstruction>> r(
+      "reconstruction", {
+                            {"ppm", "piecewise parabolic (§4.2.2, eqs. 66-73), traced by eqs. (89)-(90)", Reconstruction::PPM},
+                            {"plm", "piecewise linear, van Leer slopes (eqs. 64-65), traced by eq. (86)", Reconstruction::PLM},
+                            {"godunov", "first order (piecewise constant)", Reconstruction::Godunov},
+                        });
+  return r;
 }
 
 void FlatteningParams::validate() const {

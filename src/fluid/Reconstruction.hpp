@@ -26,6 +26,7 @@
 #include <string_view>
 
 #include "core/Real.hpp"
+#include "core/Registry.hpp"
 #include "fluid/FluidVars.hpp"
 #include "grid/Box.hpp"
 #include "grid/FArray.hpp"
@@ -39,12 +40,16 @@ enum class Reconstruction {
   PPM       ///< piecewise parabolic (eqs. 66–73), tracing (eqs. 89–90)
 };
 
-/// The reconstruction named `name` ("godunov", "plm", "ppm"); InputError naming the
-/// value and the allowed names otherwise.
-Reconstruction parseReconstruction(std::string_view name);
+/// The fluid reconstructions by deck name (fluid.reconstruction), in the order of the
+/// deck reference.
+Registry<OptionEntry<Reconstruction>>& fluidReconstructions();
+
+/// The reconstruction named `name`; InputError naming the value and the allowed names
+/// otherwise.
+inline Reconstruction parseReconstruction(std::string_view name) { return fluidReconstructions().get(name).value; }
 
 /// The deck name of `r` ("godunov", "plm", "ppm").
-std::string_view reconstructionName(Reconstruction r);
+inline std::string_view reconstructionName(Reconstruction r) { return nameOf(fluidReconstructions(), r); }
 
 /// Cells of q beyond `cells`, in the traced direction, that traceDirection reads.
 constexpr int traceGhost(Reconstruction r) { return r == Reconstruction::PPM ? 2 : (r == Reconstruction::PLM ? 1 : 0); }

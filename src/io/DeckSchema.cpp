@@ -4,6 +4,8 @@
 
 #include "io/DeckSchema.hpp"
 
+#include "advection/VelocityField.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -207,9 +209,7 @@ void registerCoreKeys(Schema& s) {
                .withLength(Length::point()))
       .add(KeySpec::reals("omega", "angular velocity vector [1/time]").required().withLength(Length::point()));
   vel->addVariant("analytic", "A named divergence-free field on the unit square, reversed in time at period/2.")
-      .add(KeySpec::string("name", "single-vortex: LeVeque's swirl; deformation: the four-vortex deformation flow")
-               .required()
-               .oneOf({"single-vortex", "deformation"}))
+      .add(KeySpec::string("name", "the field").required().fromRegistry(advection::analyticFields()))
       .add(KeySpec::real("period", "period T of the time-reversed flow [time]; the field is scaled by cos(pi t/T)")
                .byDefault(1.0)
                .in(NumRange::greaterThan(0)));

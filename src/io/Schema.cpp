@@ -411,7 +411,7 @@ std::string KeySpec::allowedText(int dim) const {
   if (et == ValueType::Int || et == ValueType::Real) {
     if (!range.unbounded()) parts.push_back(range.describe(et == ValueType::Int));
   }
-  if (!allowed.empty()) parts.push_back("one of " + joinQuoted(allowed));
+  if (const auto a = allowedValues(); !a.empty()) parts.push_back("one of " + joinQuoted(a));
   if (isArrayType(type) && length.kind != Length::Kind::Any) parts.push_back(length.describe(dim));
   for (const auto& c : checks) parts.push_back(c.description);
   if (minDim > 1) parts.push_back(fmt::format("only when run.dim >= {}", minDim));

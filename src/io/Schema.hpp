@@ -51,6 +51,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/Registry.hpp"
+
 namespace cesf::io {
 
 /// The type of a deck value.
@@ -148,6 +150,11 @@ struct KeySpec {
   bool defaultPerComponent = false;       ///< the default is one element, repeated to the length rule
   NumRange range;                         ///< numeric range (each element of numeric arrays)
   std::vector<std::string> allowed;       ///< allowed strings (each element of string arrays); empty = any
+  /// The allowed strings and their descriptions read from a scheme registry when the
+  /// key is validated or documented (fromRegistry), so that a scheme registered after
+  /// the schema was built is allowed and documented too.
+  std::function<std::vector<std::string>()> allowedFrom;
+  std::function<std::string()> choicesFrom;
   Length length;                          ///< array length rule
   std::vector<ValueCheck> checks;         ///< extra per-value checks
   int minDim = 1;                         ///< the key is only allowed when run.dim >= minDim
@@ -197,6 +204,18 @@ struct KeySpec {
   KeySpec& in(NumRange r);
   /// Sets the allowed strings.
   KeySpec& oneOf(std::vector<std::string> values);
+  /// The allowed strings are the names of `r`'s entries, and the description ends with
+  /// each one's line ("name: what it is; ..."), both read from `r` when they are needed.
+  template <RegistryEntry E>
+  KeySpec& fromRegistry(const Registry<E>& r) {
+    allowedFrom = [&r] { return r.names(); };
+    choicesFrom = [&r] { return r.choices(); };
+    return *this;
+  }
+  /// The allowed strings: the registry's names if the key has one, else `allowed`.
+  std::vector<std::string> allowedValues() const { return allowedFrom ? allowedFrom() : allowed; }
+  /// The description, with the registry's choices if the key has one.
+  std::string descriptionText() const { return choicesFrom ? description + " — " + choicesFrom() : description; }
   /// Sets the array length rule.
   KeySpec& withLength(Length l);
   /// Adds an extra value check.

@@ -50,7 +50,7 @@ class MarkdownWriter {
       std::string allowed = k->allowedText();
       if (k->sub && !k->sub->name.empty()) allowed += (allowed.empty() ? "" : "; ") + std::string("see ") + k->sub->name;
       out += fmt::format("| `{}` | {} | {} | {} | {} |\n", joinPath(prefix, k->name), cell(type),
-                         cell(k->defaultText()), cell(allowed), cell(k->description));
+                         cell(k->defaultText()), cell(allowed), cell(k->descriptionText()));
     }
     out += "\n";
   }

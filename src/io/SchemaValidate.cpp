@@ -179,11 +179,12 @@ class Validator {
       case ValueType::String: {
         if (!n.is_string()) return typeError(n, full, "a string"), false;
         const std::string& s = n.as_string()->get();
-        if (!k.allowed.empty() && std::find(k.allowed.begin(), k.allowed.end(), s) == k.allowed.end()) {
+        const std::vector<std::string> allowed = k.allowedValues();
+        if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
           std::string hint;
-          if (auto sug = nearest(s, k.allowed)) hint = fmt::format(" (did you mean \"{}\"?)", *sug);
+          if (auto sug = nearest(s, allowed)) hint = fmt::format(" (did you mean \"{}\"?)", *sug);
           diags_.add(&n, fmt::format("{} = {} is not allowed: allowed one of {}{}", full, renderValue(n),
-                                     joinQuoted(k.allowed), hint));
+                                     joinQuoted(allowed), hint));
         }
         return true;
       }

@@ -142,6 +142,53 @@ P readParams(const toml::table& t, P base, const std::vector<Param<P>>& params, 
 
 }  // namespace
 
+Registry<MaterialModelEntry>& materialModels() {
+  // A model without presets refuses one (presets belong to the models of Table I).
+  auto noPreset = [](const std::string& model, const std::optional<std::string>& preset) {
+    if (preset) throw InputError(fmt::format("preset \"{}\" is not a {} preset (there are none)", *preset, model));
+  };
+  static Registry<MaterialModelEntry> r(
+      "material model",
+      {
+          {"reacting-ideal-gas", "Reacting ideal gas, eqs. (102)-(106).",
+           [](io::TableSpec& m, const MaterialModelEntry& e) {
+             addVariant(m, e.name.c_str(), e.description.c_str(), gasParams(), gasPresetNames());
+           },
+           [](const toml::table& t, const std::optional<std::string>& preset, const std::string& name) {
+             const GasParams p = readParams(t, preset ? gasPreset(*preset) : GasParams{}, gasParams(), preset.has_value(), name);
+             return MaterialDef{name, "reacting-ideal-gas", std::make_shared<ReactingIdealGas>(p), nullptr};
+           }},
+          {"elastic-plastic-solid", "Elastically isotropic elastic-plastic solid, eqs. (107)-(122).",
+           [](io::TableSpec& m, const MaterialModelEntry& e) {
+             addVariant(m, e.name.c_str(), e.description.c_str(), solidParams(), solidPresetNames());
+           },
+           [](const toml::table& t, const std::optional<std::string>& preset, const std::string& name) {
+             const SolidParams p =
+                 readParams(t, preset ? solidPreset(*preset) : SolidParams{}, solidParams(), preset.has_value(), name);
+             return MaterialDef{name, "elastic-plastic-solid", nullptr, std::make_shared<ElasticPlasticSolid>(p)};
+           }},
+          {"ideal-gas", "Ideal gas P = (γ-1)ρ𝓔 (eqs. 102-105 without chemistry).",
+           [](io::TableSpec& m, const MaterialModelEntry& e) {
+             addVariant(m, e.name.c_str(), e.description.c_str(), idealParams(), {});
+           },
+           [noPreset](const toml::table& t, const std::optional<std::string>& preset, const std::string& name) {
+             noPreset("ideal-gas", preset);
+             const IdealGasParams p = readParams(t, IdealGasParams{}, idealParams(), false, name);
+             return MaterialDef{name, "ideal-gas", std::make_shared<ReactingIdealGas>(p.asGasParams(), "ideal-gas"), nullptr};
+           }},
+          {"stiffened-gas", "Stiffened gas P = (γ-1)ρ𝓔 - γP∞ (docs/adding-a-scheme.md).",
+           [](io::TableSpec& m, const MaterialModelEntry& e) {
+             addVariant(m, e.name.c_str(), e.description.c_str(), stiffenedParams(), {});
+           },
+           [noPreset](const toml::table& t, const std::optional<std::string>& preset, const std::string& name) {
+             noPreset("stiffened-gas", preset);
+             const StiffenedGasParams p = readParams(t, StiffenedGasParams{}, stiffenedParams(), false, name);
+             return MaterialDef{name, "stiffened-gas", std::make_shared<StiffenedGas>(p), nullptr};
+           }},
+      });
+  return r;
+}
+
 void registerMaterialKeys(io::Schema& s) {
   io::TableSpec& m = s.addArraySection("material", "A material model: a named EOS/constitutive model with "
                                                    "parameters from a preset (Table I) and overrides.");
@@ -154,42 +201,19 @@ void registerMaterialKeys(io::Schema& s) {
   m.add(io::KeySpec::string("preset", "named parameter set (Table I); keys given here override it")
             .optional()
             .oneOf(all));
-  addVariant(m, "reacting-ideal-gas", "Reacting ideal gas, eqs. (102)-(106).", gasParams(), gasPresetNames());
-  addVariant(m, "elastic-plastic-solid", "Elastically isotropic elastic-plastic solid, eqs. (107)-(122).",
-             solidParams(), solidPresetNames());
-  addVariant(m, "ideal-gas", "Ideal gas P = (γ-1)ρ𝓔 (eqs. 102-105 without chemistry).", idealParams(), {});
-  addVariant(m, "stiffened-gas", "Stiffened gas P = (γ-1)ρ𝓔 - γP∞ (docs/adding-a-scheme.md).", stiffenedParams(),
-             {});
+  // One variant per registered model (materialModels()).
+  for (const MaterialModelEntry& e : materialModels().entries()) e.addKeys(m, e);
 }
 
 MaterialDef buildMaterial(const toml::table& t) {
-  MaterialDef d;
-  d.name = t["name"].value_or(std::string("?"));
-  d.model = t["model"].value_or(std::string());
+  const std::string name = t["name"].value_or(std::string("?"));
+  const std::string model = t["model"].value_or(std::string());
   const auto preset = t["preset"].value<std::string>();
   try {
-    if (d.model == "reacting-ideal-gas") {
-      const GasParams p = readParams(t, preset ? gasPreset(*preset) : GasParams{}, gasParams(), preset.has_value(), d.name);
-      d.fluid = std::make_shared<ReactingIdealGas>(p);
-    } else if (d.model == "elastic-plastic-solid") {
-      const SolidParams p =
-          readParams(t, preset ? solidPreset(*preset) : SolidParams{}, solidParams(), preset.has_value(), d.name);
-      d.solid = std::make_shared<ElasticPlasticSolid>(p);
-    } else if (d.model == "ideal-gas") {
-      if (preset) throw InputError(fmt::format("preset \"{}\" is not an ideal-gas preset (there are none)", *preset));
-      const IdealGasParams p = readParams(t, IdealGasParams{}, idealParams(), false, d.name);
-      d.fluid = std::make_shared<ReactingIdealGas>(p.asGasParams(), "ideal-gas");
-    } else if (d.model == "stiffened-gas") {
-      if (preset) throw InputError(fmt::format("preset \"{}\" is not a stiffened-gas preset (there are none)", *preset));
-      const StiffenedGasParams p = readParams(t, StiffenedGasParams{}, stiffenedParams(), false, d.name);
-      d.fluid = std::make_shared<StiffenedGas>(p);
-    } else {
-      throw InputError(fmt::format("unknown material model \"{}\"", d.model));
-    }
+    return materialModels().get(model).build(t, preset, name);
   } catch (const InputError& e) {
-    throw InputError(fmt::format("material \"{}\": {}", d.name, e.what()));
+    throw InputError(fmt::format("material \"{}\": {}", name, e.what()));
   }
-  return d;
 }
 
 std::vector<MaterialDef> buildMaterials(const toml::table& deck) {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "io/DeckSchema.hpp"
+#include "solid/SolidPhysics.hpp"
 
 namespace cesf::solid {
 namespace {
@@ -69,12 +70,9 @@ void registerSolidKeys(io::Schema& s) {
                                        "(§4.2, §5.2, run.physics = \"solid\").",
                               io::Presence::Optional);
   f.add(KeySpec::string("material", "the [[material]] of the solid (model elastic-plastic-solid)").required());
-  f.add(KeySpec::string("reconstruction", "plm: piecewise linear in the characteristic variables of eq. (138) "
-                                          "with van Leer limiting; ppm: piecewise parabolic (eqs. 66-73) traced by eqs. (89)-(90) "
-                                          "in the same variables; ppm-cs: ppm with the extremum-preserving limiter of Colella & "
-                                          "Sekora (2008) in place of eq. (69); godunov: first order")
+  f.add(KeySpec::string("reconstruction", "reconstruction of the predictor states")
             .byDefault(std::string("plm"))
-            .oneOf({"plm", "ppm", "ppm-cs", "godunov"}));
+            .fromRegistry(solidReconstructions()));
   f.add(KeySpec::boolean("flattening", "flattening of eqs. (74)-(78) on -tr(sigma)/3 near strong shocks")
             .byDefault(true));
   f.add(KeySpec::real("flattening_z0", "shock strength |P(i+1) - P(i-1)| / (rho lambda0^2) at or below which "

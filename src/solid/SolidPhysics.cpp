@@ -17,21 +17,19 @@
 
 namespace cesf::solid {
 
-const char* solidReconstructionName(SolidReconstruction r) {
-  switch (r) {
-    case SolidReconstruction::Godunov: return "godunov";
-    case SolidReconstruction::PLM: return "plm";
-    case SolidReconstruction::PPM: return "ppm";
-    case SolidReconstruction::PPMCS: return "ppm-cs";
-  }
-  return "?";
-}
-
-SolidReconstruction parseSolidReconstruction(const std::string& name) {
-  for (SolidReconstruction r : {SolidReconstruction::Godunov, SolidReconstruction::PLM, SolidReconstruction::PPM,
-                               SolidReconstruction::PPMCS})
-    if (name == solidReconstructionName(r)) return r;
-  throw InputError("unknown solid reconstruction \"" + name + "\": allowed \"godunov\", \"plm\", \"ppm\", \"ppm-cs\"");
+Registry<OptionEntry<SolidReconstruction>>& solidReconstructions() {
+  static Registry<OptionEntry<SolidReconstruction>> r(
+      "solid reconstruction",
+      {
+          {"plm", "piecewise linear in the characteristic variables of eq. (138), MC-limited (minmod at plastic shocks)",
+           SolidReconstruction::PLM},
+          {"ppm", "piecewise parabolic (eqs. 66-73) traced by eqs. (89)-(90) in the same variables",
+           SolidReconstruction::PPM},
+          {"ppm-cs", "ppm with the extremum-preserving limiter of Colella & Sekora (2008) in place of eq. (69)",
+           SolidReconstruction::PPMCS},
+          {"godunov", "first order (piecewise constant)", SolidReconstruction::Godunov},
+      });
+  return r;
 }
 
 void solidAux(const materials::ElasticPlasticSolid& m, const materials::SolidState& s, int dims, Real* a,

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/Real.hpp"
+#include "core/Registry.hpp"
 #include "fluid/Reconstruction.hpp"
 #include "grid/FArray.hpp"
 #include "grid/Box.hpp"
@@ -35,10 +36,17 @@ enum class SolidReconstruction {
   PPMCS     ///< PPM with the extremum-preserving limiter of Colella & Sekora (2008)
 };
 
+/// The solid reconstructions by deck name (solid.reconstruction), in the order of the
+/// deck reference.
+Registry<OptionEntry<SolidReconstruction>>& solidReconstructions();
 /// "godunov", "plm", "ppm", "ppm-cs".
-const char* solidReconstructionName(SolidReconstruction r);
+inline std::string solidReconstructionName(SolidReconstruction r) {
+  return std::string(nameOf(solidReconstructions(), r));
+}
 /// The reconstruction of a deck name; InputError listing the allowed names otherwise.
-SolidReconstruction parseSolidReconstruction(const std::string& name);
+inline SolidReconstruction parseSolidReconstruction(const std::string& name) {
+  return solidReconstructions().get(name).value;
+}
 
 /// Options of the solid scheme.
 struct SolidOptions {

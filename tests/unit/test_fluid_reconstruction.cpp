@@ -86,7 +86,7 @@ TEST_CASE("Reconstruction names parse and flattening parameters validate", "[flu
   } catch (const InputError& e) {
     const std::string m = e.what();
     CHECK(m.find("weno") != std::string::npos);
-    CHECK(m.find("godunov, plm, ppm") != std::string::npos);
+    CHECK(m.find("unknown reconstruction \"weno\": allowed \"ppm\", \"plm\", \"godunov\"") != std::string::npos);
   }
   FlatteningParams f;
   CHECK_NOTHROW(f.validate());

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <random>
 #include <string>
@@ -17,7 +18,11 @@
 #include "PointState.hpp"
 #include "Riemann.hpp"
 #include "core/Error.hpp"
+#include "fluid/riemann/ColellaGlaz.hpp"
+#include "fluid/riemann/ExactIdealGas.hpp"
+#include "fluid/riemann/HLLC.hpp"
 #include "fluid/riemann/RiemannSolvers.hpp"
+#include "fluid/riemann/Rusanov.hpp"
 #include "materials/IdealGas.hpp"
 
 using namespace cesf;
@@ -28,7 +33,9 @@ namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 constexpr Real kInf = std::numeric_limits<Real>::infinity();
-const RiemannSolver kAll[] = {RiemannSolver::ColellaGlaz, RiemannSolver::HLLC, RiemannSolver::Exact};
+/// Every registered solver: the shared tests below run on each, so that a new solver is
+/// tested by registering it (its entry's flags excuse what it need not do).
+const std::deque<RiemannSolverEntry>& all() { return riemannSolvers().entries(); }
 
 /// A polytropic-gas face state: ρ𝓔 = P/(γ−1) (eq. 103), ρc² = γP.
 FaceState gas(Real gamma, Real rho, Real u, Real p, Real ut1 = 0, Real ut2 = 0, Real Q = 0) {
@@ -349,12 +356,12 @@ TEST_CASE("Colella-Glaz and HLLC admit a stiffened gas in tension, P* reaches do
   CHECK(cav.vacuum);
   CHECK(cav.p > -pinf);
   CHECK(cav.p < -pinf + 1e-9);  // the floor, 1e-12 of the pressure scale above −π
-  for (RiemannSolver s : {RiemannSolver::ColellaGlaz, RiemannSolver::HLLC}) {
-    const FaceFlux F = solveFace(s, L, R);
+  for (const char* name : {"colella-glaz", "hllc"}) {
+    const FaceFlux F = solveFace(riemannSolver(name), L, R);
     for (Real f : F.f) CHECK(std::isfinite(f));
     CHECK(F.f[URHO] == Approx(0).margin(1e-12));  // symmetric: no mass crosses the face
   }
-  CHECK_THROWS_WITH(solveFace(RiemannSolver::Exact, L, R), Catch::Contains("P >= 0"));
+  CHECK_THROWS_WITH(solveFace(riemannSolver("exact"), L, R), Catch::Contains("P >= 0"));
   // Step 4. HLLC is consistent for a state in tension.
   const FaceState t = stiffened(g, pinf, 1.0, 0.3, -0.4, 0.1, -0.2, 0.5);
   const FaceFlux Fh = hllcFlux(t, t), Fp = physicalFlux(t);
@@ -369,9 +376,9 @@ TEST_CASE("Every solver is consistent: F(q, q) is the physical flux", "[fluid][r
                               gas(2.85, 1.84, -12.0, 3.0, 1.0, 1.0, 5.5),  // supersonic left
                               gas(5.0 / 3, 1e-3, 0.01, 1e-6, 0.0, 0.0, 0.0),
                               stiffened(4.4, 0.6, 1.0, -0.3, 1e-3, 0.2, 0.0, 0.0)};
-  for (RiemannSolver s : kAll)
+  for (const RiemannSolverEntry& s : all())
     for (const FaceState& q : states) {
-      INFO(riemannSolverName(s) << ": {" << describeFaceState(q) << "}");
+      INFO(s.name << ": {" << describeFaceState(q) << "}");
       const FaceFlux F = solveFace(s, q, q), Fq = physicalFlux(q);
       // Round-off: P*, u*, ρ* are reproduced to a few ulps by O(10) operations each.
       CHECK(fluxError(F.f, Fq.f, fluxScale(q, q)) <= 1e-14);
@@ -385,10 +392,10 @@ TEST_CASE("Every solver is mirror symmetric", "[fluid][riemann]") {
   cases.push_back({1.4, gas(1.4, 1.0, 0.2, 1.0, 0.1, 0.2, 0.3), 1.4, gas(1.4, 0.1, 0.2, 0.05, 0.0, 0.0, 0.0)});
   cases.push_back({1.4, gas(1.4, 2.0, 3.0, 1.0, 0.2, 0.0, 0.1), 5.0 / 3, gas(5.0 / 3, 0.5, -3.0, 4.0, 0.0, 0.7, 0.0)});
   cases.push_back({4.4, stiffened(4.4, 0.6, 1.0, 0.5, 2.0, 0.1), 1.4, gas(1.4, 0.01, -0.1, 0.1, 0.0, 0.3, 1.0)});
-  for (RiemannSolver s : kAll)
+  for (const RiemannSolverEntry& s : all())
     for (size_t i = 0; i < cases.size(); ++i) {
       const Problem& c = cases[i];
-      INFO(riemannSolverName(s) << " case " << i);
+      INFO(s.name << " case " << i);
       const FaceFlux F = solveFace(s, c.L, c.R);
       const FaceFlux M = solveFace(s, mirrored(c.R), mirrored(c.L));
       // x → −x flips the normal velocity and every flux but the normal momentum's.
@@ -403,15 +410,16 @@ TEST_CASE("Every solver is mirror symmetric", "[fluid][riemann]") {
 
 TEST_CASE("Every solver resolves an isolated contact exactly", "[fluid][riemann]") {
   for (Real u : {0.7, -0.4, 0.0})
-    for (RiemannSolver s : kAll) {
-      INFO(riemannSolverName(s) << " u = " << u);
+    for (const RiemannSolverEntry& s : all()) {
+      INFO(s.name << " u = " << u);
       // Equal P and u; different ρ, γ, transverse velocities and Q.
       const FaceState L = gas(1.4, 1.0, u, 2.0, 0.3, -0.1, 1.0);
       const FaceState R = gas(2.85, 0.125, u, 2.0, -0.5, 0.8, 5.5);
       const FaceFlux F = solveFace(s, L, R);
       const FaceFlux Fup = physicalFlux(u >= 0 ? L : R);
-      // Round-off only: P* = P and u* = u to a few ulps.
-      CHECK(fluxError(F.f, Fup.f, fluxScale(L, R)) <= 1e-14);
+      // Round-off only: P* = P and u* = u to a few ulps. A diffusive solver (keepsContact
+      // false, e.g. Rusanov) is excused from the upwind flux, not from P* and u*.
+      if (s.keepsContact) CHECK(fluxError(F.f, Fup.f, fluxScale(L, R)) <= 1e-14);
       CHECK(std::abs(F.p - 2.0) <= 1e-14 * 2.0);
       CHECK(std::abs(F.un - u) <= 1e-14 * fluxScale(L, R)[URHO]);
     }
@@ -438,7 +446,7 @@ TEST_CASE("Strong cases keep P* finite and positive with bounded iterations", "[
     CHECK(ex.converged);
     CHECK(ex.iterations <= 12);  // quadratic Newton from Toro's adaptive guess
     CHECK((ex.p > 0 || ex.vacuum));
-    for (RiemannSolver s : kAll) {
+    for (const RiemannSolverEntry& s : all()) {
       const FaceFlux F = solveFace(s, c.L, c.R);
       for (Real f : F.f) CHECK(std::isfinite(f));
     }
@@ -476,9 +484,9 @@ TEST_CASE("Inadmissible face states are a RunError naming both states", "[fluid]
   with([](FaceState& s) { s.un = kNaN; });
   with([](FaceState& s) { s.Q = kInf; });
   with([](FaceState& s) { s.ut2 = kNaN; });
-  for (RiemannSolver s : kAll)
+  for (const RiemannSolverEntry& s : all())
     for (const FaceState& b : bad) {
-      INFO(riemannSolverName(s) << ": {" << describeFaceState(b) << "}");
+      INFO(s.name << ": {" << describeFaceState(b) << "}");
       CHECK_THROWS_AS(solveFace(s, good, b), RunError);
       CHECK_THROWS_AS(solveFace(s, b, good), RunError);
       try {
@@ -493,30 +501,36 @@ TEST_CASE("Inadmissible face states are a RunError naming both states", "[fluid]
   // exact polytropic solver.
   FaceState tense = good;
   tense.p = -1e-3;
-  CHECK_NOTHROW(solveFace(RiemannSolver::ColellaGlaz, good, tense));
-  CHECK_NOTHROW(solveFace(RiemannSolver::HLLC, tense, good));
-  CHECK_THROWS_WITH(solveFace(RiemannSolver::Exact, good, tense), Catch::Contains("P >= 0"));
+  for (const RiemannSolverEntry& s : all()) {
+    INFO(s.name);
+    if (s.admitsTension) {
+      CHECK_NOTHROW(solveFace(s, good, tense));
+      CHECK_NOTHROW(solveFace(s, tense, good));
+    } else {
+      CHECK_THROWS_WITH(solveFace(s, good, tense), Catch::Contains("P >= 0"));
+    }
+  }
   // P = 0 (cold gas) is admissible.
   FaceState cold = good;
   cold.p = 0;
-  for (RiemannSolver s : kAll) CHECK_NOTHROW(solveFace(s, good, cold));
+  for (const RiemannSolverEntry& s : all()) CHECK_NOTHROW(solveFace(s, good, cold));
 }
 
 TEST_CASE("Riemann solver names and dispatch", "[fluid][riemann]") {
-  for (RiemannSolver s : kAll) CHECK(parseRiemannSolver(riemannSolverName(s)) == s);
-  CHECK(parseRiemannSolver("colella-glaz") == RiemannSolver::ColellaGlaz);
-  CHECK(parseRiemannSolver("hllc") == RiemannSolver::HLLC);
-  CHECK(parseRiemannSolver("exact") == RiemannSolver::Exact);
-  CHECK_THROWS_AS(parseRiemannSolver("roe"), InputError);
-  CHECK_THROWS_WITH(parseRiemannSolver("HLLC"), Catch::Contains("\"HLLC\"") && Catch::Contains("colella-glaz") &&
-                                                    Catch::Contains("hllc") && Catch::Contains("exact"));
+  for (const RiemannSolverEntry& s : all()) CHECK(&riemannSolver(s.name) == &s);
+  CHECK(riemannSolvers().names() == std::vector<std::string>{"colella-glaz", "hllc", "exact", "rusanov"});
+  CHECK_THROWS_AS(riemannSolver("roe"), InputError);
+  CHECK_THROWS_WITH(riemannSolver("HLLC"), Catch::Contains("unknown Riemann solver \"HLLC\"") &&
+                                               Catch::Contains("\"colella-glaz\", \"hllc\", \"exact\", \"rusanov\""));
   const Problem c = toroTests(true)[0];
-  const FaceFlux a = solveFace(RiemannSolver::ColellaGlaz, c.L, c.R), b = colellaGlazFlux(c.L, c.R);
-  const FaceFlux h = solveFace(RiemannSolver::HLLC, c.L, c.R), hd = hllcFlux(c.L, c.R);
-  const FaceFlux e = solveFace(RiemannSolver::Exact, c.L, c.R), ed = exactIdealGasFlux(c.L, c.R);
+  const FaceFlux a = solveFace(riemannSolver("colella-glaz"), c.L, c.R), b = colellaGlazFlux(c.L, c.R);
+  const FaceFlux h = solveFace(riemannSolver("hllc"), c.L, c.R), hd = hllcFlux(c.L, c.R);
+  const FaceFlux e = solveFace(riemannSolver("exact"), c.L, c.R), ed = exactIdealGasFlux(c.L, c.R);
+  const FaceFlux r = solveFace(riemannSolver("rusanov"), c.L, c.R), rd = rusanovFlux(c.L, c.R);
   for (int k = 0; k < kNumCons; ++k) {
     CHECK(a.f[k] == b.f[k]);
     CHECK(h.f[k] == hd.f[k]);
     CHECK(e.f[k] == ed.f[k]);
+    CHECK(r.f[k] == rd.f[k]);
   }
 }

@@ -1,8 +1,9 @@
 #pragma once
 /// \file RiemannSolvers.hpp
-/// \brief The choice of face Riemann solver of the fluid phase, its deck names, and
-/// the dispatch the unsplit integrator calls at every face (eqs. 54, 55, 57: the
-/// fluxes F(R(q_L, q_R))).
+/// \brief The registry of the fluid phase's face Riemann solvers (eqs. 54, 55, 57: the
+/// fluxes F(R(q_L, q_R))): one entry per solver, read by the deck schema, the parser,
+/// the generated reference, the driver and the shared tests. A new solver is one file
+/// with its face function (see Rusanov.hpp) and one line in RiemannSolvers.cpp.
 ///
 /// References:
 ///  - G. H. Miller, P. Colella, J. Comput. Phys. 183 (2002) 26-82, §4.2.1.
@@ -14,59 +15,38 @@
 #include <string>
 #include <string_view>
 
-#include "core/Error.hpp"
+#include "core/Registry.hpp"
 #include "fluid/FluidVars.hpp"
-#include "fluid/riemann/ColellaGlaz.hpp"
-#include "fluid/riemann/ExactIdealGas.hpp"
-#include "fluid/riemann/HLLC.hpp"
+#include "fluid/riemann/RiemannCommon.hpp"
 
 namespace cesf::fluid {
 
-/// The face Riemann solvers.
-enum class RiemannSolver {
-  ColellaGlaz,  ///< Colella–Glaz two-shock solver (the paper's choice, [12]), local stiffened-gas closure
-  HLLC,         ///< HLLC with Einfeldt wave speeds
-  Exact         ///< exact polytropic-gas solution, γ = 1 + P/ρ𝓔 per side
+/// A face Riemann solver: what the registry holds, and what a solver owes its callers.
+struct RiemannSolverEntry {
+  std::string name;         ///< deck name (fluid.riemann_solver)
+  std::string description;  ///< one line for the deck reference
+  /// The Godunov flux of one face in the face frame (FaceFlux::f), with the solver's
+  /// estimate of the face's normal velocity u* and pressure P* in FaceFlux::un, p (the
+  /// tests and diagnostics read them). RunError naming both states when one is not
+  /// admissible for the solver (RiemannCommon.hpp's checkFaceStates).
+  FaceFlux (*face)(const FaceState& L, const FaceState& R) = nullptr;
+  /// The fluxes of a row of n faces, the same bits as `face` on each; `scratch` has 9n
+  /// reals. nullptr: the driver calls `face` face by face (an iterative solver whose
+  /// faces take different numbers of iterations gains nothing from rows).
+  void (*row)(int n, const FaceStateRows& L, const FaceStateRows& R, const FaceFluxRows& F, Real* scratch) = nullptr;
+  /// What the shared tests (tests/unit/test_fluid_riemann.cpp) may ask of it:
+  bool keepsContact = true;   ///< an isolated contact stays exact (false: a diffusive solver, e.g. Rusanov)
+  bool admitsTension = true;  ///< states with P < 0 and ρ𝓔 + P > 0 are admitted (false: it needs P ≥ 0)
+  bool exactForGas = false;   ///< the exact solution for a polytropic gas (the star state to round-off)
 };
 
-/// The deck name of a solver: "colella-glaz", "hllc" or "exact".
-inline std::string_view riemannSolverName(RiemannSolver s) {
-  switch (s) {
-    case RiemannSolver::ColellaGlaz:
-      return "colella-glaz";
-    case RiemannSolver::HLLC:
-      return "hllc";
-    case RiemannSolver::Exact:
-      return "exact";
-  }
-  return "unknown";
-}
+/// Every registered face Riemann solver, the built-in ones first (RiemannSolvers.cpp).
+Registry<RiemannSolverEntry>& riemannSolvers();
 
-/// The solver of a deck name (exact match, lower case). InputError naming the value
-/// and listing the allowed names otherwise.
-inline RiemannSolver parseRiemannSolver(std::string_view name) {
-  // Step 1. Match each allowed name.
-  for (RiemannSolver s : {RiemannSolver::ColellaGlaz, RiemannSolver::HLLC, RiemannSolver::Exact})
-    if (name == riemannSolverName(s)) return s;
-  // Step 2. None matched.
-  throw InputError("unknown Riemann solver \"" + std::string(name) +
-                   "\": allowed \"colella-glaz\", \"hllc\", \"exact\"");
-}
+/// The solver named `name`; InputError naming the value and the allowed names otherwise.
+inline const RiemannSolverEntry& riemannSolver(std::string_view name) { return riemannSolvers().get(name); }
 
-/// The Godunov flux of the face problem R(L, R) with the chosen solver, in the face
-/// frame (FaceFlux::f), with the solver's u* and P*. RunError naming both states when
-/// one is inadmissible (ρ ≤ 0, ρ𝓔 ≤ 0, ρc² ≤ 0 or not finite; ρ𝓔 + P ≤ 0 for Colella–Glaz
-/// and HLLC, which admit a material in tension; P < 0 for the exact polytropic solver).
-inline FaceFlux solveFace(RiemannSolver s, const FaceState& L, const FaceState& R) {
-  switch (s) {
-    case RiemannSolver::ColellaGlaz:
-      return colellaGlazFlux(L, R);
-    case RiemannSolver::HLLC:
-      return hllcFlux(L, R);
-    case RiemannSolver::Exact:
-      return exactIdealGasFlux(L, R);
-  }
-  throw LogicError("solveFace: invalid RiemannSolver value");
-}
+/// The Godunov flux of the face problem R(L, R) with solver `s`, in the face frame.
+inline FaceFlux solveFace(const RiemannSolverEntry& s, const FaceState& L, const FaceState& R) { return s.face(L, R); }
 
 }  // namespace cesf::fluid
