@@ -27,7 +27,8 @@ build: $(BUILD)/build.ninja
 # Build, then run the default problem into build/run/: the paper's Table II (copper at
 # 2 km/s on the reacting gas, coupled, 200 cells), with a PNG of its profiles against the
 # exact solution and the L1 errors printed. Another deck: make run DECK=path.toml.
-run: build
+run: $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS) --target $(RUN_TARGETS)
 	$(BUILD)/cesf run $(DECK) --out $(BUILD)/run
 	@if [ "$(DECK)" = "examples/table2-run.toml" ]; then \
 	  /usr/bin/python3 scripts/table2_report.py $(BUILD) $(BUILD)/run $(DECK); fi
@@ -52,13 +53,19 @@ test-debug: $(BUILD_DEBUG)/build.ninja
 
 # Run every registered verification problem's full set; report in $(BUILD)/verify/.
 # VERIFY_ARGS passes options through, e.g. VERIFY_ARGS="--only shock-tubes" or "--quick".
+# Builds only the two executables it runs (cesf, cesf-exact), not the tests and benchmarks.
+# VERIFY_ARGS="--compare fluid.riemann_solver=hllc,colella-glaz,rusanov" compares schemes.
 VERIFY_ARGS ?=
-verify: build
+RUN_TARGETS := cesf cesf-exact
+verify: $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS) --target $(RUN_TARGETS)
 	/usr/bin/python3 convergence/verify.py --build $(BUILD) --jobs $(JOBS) $(VERIFY_ARGS)
 
-# Regenerate the figures of paper_figures/ (every script there) into $(BUILD)/figures/.
-figures: build
-	@for s in paper_figures/*.sh; do echo "figures: $$s"; $$s $(BUILD) $(BUILD)/figures || exit 1; done
+# Regenerate the figures of paper_figures/ into $(BUILD)/figures/: every script whose
+# inputs (binaries, script, decks) changed since its last run; the others are reused.
+figures: $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS) --target $(RUN_TARGETS)
+	/usr/bin/python3 scripts/figures.py $(BUILD) $(BUILD)/figures
 
 bench: build
 	@mkdir -p $(BUILD)/bench

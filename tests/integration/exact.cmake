@@ -23,3 +23,8 @@ set_tests_properties(exact_needs_riemann_message PROPERTIES PASS_REGULAR_EXPRESS
 add_test(NAME figures_exact_riemann
   COMMAND ${CMAKE_SOURCE_DIR}/paper_figures/exact-riemann.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-figures)
 set_tests_properties(figures_exact_riemann PROPERTIES PASS_REGULAR_EXPRESSION "table3-exact.png")
+
+# `make figures` reuses a figure whose inputs (binaries, script, decks) did not change.
+add_test(NAME figures_reused_when_unchanged
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_figures_cache.py ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-figures-cache)

@@ -19,3 +19,10 @@ add_test(NAME verify_catches_degraded_scheme
   COMMAND ${CESF_PY} ${CMAKE_SOURCE_DIR}/tests/scripts/check_verify_degraded.py
           ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-verify/degraded)
 set_tests_properties(verify_catches_degraded_scheme PROPERTIES TIMEOUT 300)
+
+# Scheme comparison: Sod's quick set with three face solvers side by side (compare.md,
+# the error-against-cost figure, variants cached apart, a bad value refused first).
+add_test(NAME verify_compare_solvers
+  COMMAND ${CESF_PY} ${CMAKE_SOURCE_DIR}/tests/scripts/check_verify_compare.py
+          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-verify/compare)
+set_tests_properties(verify_compare_solvers PROPERTIES TIMEOUT 300 PROCESSORS 2)
