@@ -1,5 +1,7 @@
 #include "app/Progress.hpp"
 
+#include "io/RunLog.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,7 +12,7 @@
 namespace cesf::app {
 
 ProgressBar::ProgressBar(bool active)
-    : active_(active && isatty(fileno(stdout))), start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : active_(active && io::stdoutIsTerminal()), start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 std::string formatDuration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";

@@ -9,7 +9,9 @@
 namespace cesf::app {
 
 /// Draws `[#####.....]  42%  t = ...  ETA 1m05s` on stdout with carriage returns.
-/// Inactive (draws nothing) when stdout is not a terminal or on ranks other than 0.
+/// Inactive (draws nothing) when stdout is not a terminal (io::stdoutIsTerminal: never
+/// under an MPI launcher, whose forwarding hides where the output goes) or on ranks other
+/// than 0; the run log's lines are echoed instead.
 class ProgressBar {
  public:
   explicit ProgressBar(bool active);

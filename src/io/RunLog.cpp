@@ -13,8 +13,10 @@ RunLog::RunLog(const std::string& path, bool echo) {
   if (!mpi::isRoot()) return;
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw RunError("cannot open the run log " + path + " for writing");
-  echo_ = echo && !isatty(fileno(stdout));
+  echo_ = echo && !stdoutIsTerminal();
 }
+
+bool stdoutIsTerminal() { return isatty(fileno(stdout)) && !mpi::launchedByLauncher(); }
 
 RunLog::~RunLog() {
   if (file_) std::fclose(file_);

@@ -8,6 +8,11 @@
 
 namespace cesf::io {
 
+/// True when stdout is a terminal a person watches: a tty, and not the forwarding of an
+/// MPI launcher (mpi::launchedByLauncher). The progress bar is drawn then; otherwise the
+/// log lines are echoed.
+bool stdoutIsTerminal();
+
 /// One line per step: step, t, dt, CFL number, cells, wall time of the step.
 class RunLog {
  public:

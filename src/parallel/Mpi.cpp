@@ -1,5 +1,8 @@
 #include "parallel/Mpi.hpp"
 
+#include <cstdlib>
+#include <string>
+
 #include "core/Error.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -80,6 +83,13 @@ long allSumInt(long x) {
   long r = x;
   MPI_Allreduce(&x, &r, 1, MPI_LONG, MPI_SUM, g_comm);
   return r;
+}
+
+bool launchedByLauncher() {
+  // OpenMPI, MPICH/Hydra and PMIx-based launchers set these in every process they start.
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS", "SLURM_PROCID"})
+    if (std::getenv(v)) return true;
+  return false;
 }
 
 namespace {

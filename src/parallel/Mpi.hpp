@@ -35,6 +35,11 @@ class Environment {
   bool owns_ = false;
 };
 
+/// True when an MPI launcher (mpirun, mpiexec, srun) started this process: its stdout
+/// is then the launcher's forwarding (OpenMPI gives it a pseudo-terminal even when the
+/// launcher's own output goes to a file), so it says nothing about a terminal.
+bool launchedByLauncher();
+
 /// Global minimum and maximum (exact, so deterministic).
 Real allMin(Real x);
 Real allMax(Real x);

@@ -113,6 +113,25 @@ void registerRiemannKeys(io::Schema& s) {
                    c.string("riemann.right.material").value_or("") == "vacuum")
                  c.error("riemann", "riemann: both sides are vacuum");
              }});
+  s.addRule({"riemann-x0-in-domain", "riemann.x0 lies inside the domain along the problem's axis (x; for "
+                                     "a fluid or solid run, its init's axis): grid.lo < x0 < grid.hi",
+             [](io::RuleContext& c) {
+               const auto x0 = c.real("riemann.x0");
+               if (!x0) return;
+               const std::string physics = c.string("run.physics").value_or("");
+               std::string axis = "x";
+               if ((physics == "fluid" || physics == "solid") &&
+                   c.string(physics + ".init.kind").value_or("") == "riemann")
+                 axis = c.string(physics + ".init.axis").value_or("x");
+               const std::size_t d = static_cast<std::size_t>(axis[0] - 'x');
+               if (d >= static_cast<std::size_t>(c.dim())) return;  // the axis rule reports it
+               const auto lo = c.reals("grid.lo"), hi = c.reals("grid.hi");
+               const double a = lo && d < lo->size() ? (*lo)[d] : 0.0, b = hi && d < hi->size() ? (*hi)[d] : 1.0;
+               if (!(*x0 > a && *x0 < b))
+                 c.error("riemann.x0", fmt::format("riemann.x0 = {} is outside the domain along {}: allowed {} < x0 < {} "
+                                                   "(grid.lo and grid.hi), so that both states are in it",
+                                                   *x0, axis, a, b));
+             }});
   s.addRule({"riemann-physics", "run.physics = \"riemann\" needs a [riemann] section",
              [](io::RuleContext& c) {
                if (c.string("run.physics").value_or("") == "riemann" && !c.node("riemann"))

@@ -118,3 +118,10 @@ add_test(NAME cli_failed_run_record
           ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/decks/failing/fluid_vacuum.toml
           ${CMAKE_SOURCE_DIR}/verification/shock-tubes/sod.toml ${CMAKE_BINARY_DIR}/test-failed-run)
 set_tests_properties(cli_failed_run_record PROPERTIES TIMEOUT 240 PROCESSORS 2 ENVIRONMENT "${CESF_MPIEXEC_ENV}")
+
+# Under mpirun with redirected output the log lines replace the progress bar.
+add_test(NAME cli_mpi_redirected_log_lines
+  COMMAND ${CMAKE_COMMAND} -DCESF=$<TARGET_FILE:cesf> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DDECK=${CMAKE_SOURCE_DIR}/verification/shock-tubes/sod.toml -DOUT=${CMAKE_BINARY_DIR}/test-mpi-log-lines
+          -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_mpi_log_lines.cmake)
+set_tests_properties(cli_mpi_redirected_log_lines PROPERTIES TIMEOUT 120 PROCESSORS 2 ENVIRONMENT "${CESF_MPIEXEC_ENV}")

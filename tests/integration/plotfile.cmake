@@ -10,3 +10,8 @@ add_test(NAME yt_roundtrip
           $<TARGET_FILE:write_sample_plotfile> ${CMAKE_BINARY_DIR}/test_output/yt_roundtrip)
 set_tests_properties(yt_roundtrip PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS "io;yt"
   ENVIRONMENT "${CESF_MPIEXEC_ENV}")
+
+# The README's yt snippet runs as printed (units mm and µs, origin = "native").
+add_test(NAME readme_yt_snippet
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_readme_yt.py ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:cesf> ${CMAKE_BINARY_DIR}/test-readme-yt)
