@@ -85,6 +85,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   if (names[0] == names[1]) names[1] += "_right";  // one material on both sides: two phases
   coupling::CoupledOptions co;
   co.vof.floor = deck.getReal("coupled.vof_floor");
+  co.vof.reconstruction = &interface::interfaceReconstruction(deck.getString("coupled.interface_reconstruction"));
   co.contact = deck.getString("coupled.contact") == "slip" ? coupling::SolidContact::Slip : coupling::SolidContact::Stick;
   co.velocityCorrection = deck.getBool("coupled.velocity_correction");
   co.interfaceVelocity = deck.getString("coupled.interface_velocity") == "cells" ? coupling::InterfaceVelocityRule::Cells

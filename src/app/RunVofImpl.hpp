@@ -78,6 +78,7 @@ RunSummary runVof(const io::Deck& deck, const RunOptions& opts) {
   const auto velocity = advection::makeVelocityField(velocitySpec(deck));
   interface::VofOptions vo;
   vo.floor = deck.getReal("vof.floor");
+  vo.reconstruction = &interface::interfaceReconstruction(deck.getString("vof.reconstruction"));
   interface::VofAdvection<D> vof(*velocity, bc, vo);
 
   // Step 3. Initial fractions, kept as the reference: every registered problem returns

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "interface/InterfaceReconstruction.hpp"
 #include "io/DeckSchema.hpp"
 
 namespace cesf::coupling {
@@ -20,6 +21,9 @@ void registerCoupledKeys(io::Schema& s) {
   c.add(KeySpec::real("vof_floor", "epsilon of eq. (27): fractions at or below it become 0, at or above 1 - epsilon 1")
             .byDefault(1e-7)
             .in(NumRange::closedOpen(0, 0.5)));
+  c.add(KeySpec::string("interface_reconstruction", "the plane fit of the mixed cells (§3.1)")
+            .byDefault(std::string("elvira"))
+            .fromRegistry(interface::interfaceReconstructions()));
   c.add(KeySpec::boolean("velocity_correction", "the interface-velocity correction of the extended states, eqs. "
                                                  "(50)-(52): their velocity moved toward the interface's normal velocity "
                                                  "(off by default: docs/method.md)")

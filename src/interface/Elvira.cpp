@@ -672,7 +672,8 @@ FractionStencil<D> gatherStencil(ConstView frac, int comp, const IntVect<D>& cel
 
 template <int D>
 void reconstructInterfaces(const FArray<D>& frac, int comp, const Box<D>& box, const RVec<D>& h,
-                           FArray<D>& planes, Real tol) {
+                           FArray<D>& planes, Real tol, PlaneFit<D> (*fitFn)(const FractionStencil<D>&, const RVec<D>&)) {
+  if (!fitFn) fitFn = &elvira<D>;
   Box<D> need = box;
   need.grow(kElviraRadius<D>);
   CESF_REQUIRE(frac.box().contains(need), "reconstructInterfaces: the fractions must cover the box and its stencil");
@@ -685,7 +686,7 @@ void reconstructInterfaces(const FArray<D>& frac, int comp, const Box<D>& box, c
   forEachCell(box, [&](int i, int j, int k) {
     PlaneFit<D> fit;
     const Real fc = f(i, j, k, comp);
-    if (fc > tol && fc < 1 - tol) fit = elvira<D>(gatherStencil<D>(f, comp, IntVect<D>::fromIJK(i, j, k)), h);
+    if (fc > tol && fc < 1 - tol) fit = fitFn(gatherStencil<D>(f, comp, IntVect<D>::fromIJK(i, j, k)), h);
     for (int d = 0; d < D; ++d) out(i, j, k, d) = fit.n[d];
     out(i, j, k, D) = fit.alpha;
   });
@@ -695,7 +696,7 @@ void reconstructInterfaces(const FArray<D>& frac, int comp, const Box<D>& box, c
   template PlaneFit<D> elvira<D>(const FractionStencil<D>&, const RVec<D>&);                        \
   template FractionStencil<D> gatherStencil<D>(ConstView, int, const IntVect<D>&);                  \
   template void reconstructInterfaces<D>(const FArray<D>&, int, const Box<D>&, const RVec<D>&, FArray<D>&, \
-                                         Real);
+                                         Real, PlaneFit<D> (*)(const FractionStencil<D>&, const RVec<D>&));
 CESF_INSTANTIATE_ELVIRA(1)
 CESF_INSTANTIATE_ELVIRA(2)
 CESF_INSTANTIATE_ELVIRA(3)

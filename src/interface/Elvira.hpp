@@ -97,8 +97,11 @@ FractionStencil<D> gatherStencil(ConstView frac, int comp, const IntVect<D>& cel
 /// into component D of `planes` (which must contain `box` and have at least D + 1
 /// components); every other cell of `box` gets n = 0 and α = 0, a zero normal meaning
 /// "no interface". `h` is the cell size.
+/// `fit` is the plane fit of one stencil (ELVIRA by default; the registry of
+/// InterfaceReconstruction.hpp has the others).
 template <int D>
 void reconstructInterfaces(const FArray<D>& frac, int comp, const Box<D>& box, const RVec<D>& h,
-                           FArray<D>& planes, Real tol = kMixedTolerance);
+                           FArray<D>& planes, Real tol = kMixedTolerance,
+                           PlaneFit<D> (*fit)(const FractionStencil<D>&, const RVec<D>&) = nullptr);
 
 }  // namespace cesf::interface

@@ -15,6 +15,7 @@
 #include "grid/LevelData.hpp"
 #include "grid/PhysBC.hpp"
 #include "interface/Elvira.hpp"
+#include "interface/InterfaceReconstruction.hpp"
 #include "interface/VofFlux.hpp"
 
 namespace cesf::interface {
@@ -25,6 +26,8 @@ struct VofOptions {
   /// paper uses 1e-7. 0 switches flooring off (fractions are then only clipped at
   /// round-off by nothing: see VofStepStats for what escapes [0, 1]).
   Real floor = 1e-7;
+  /// The plane fit of the mixed cells (§3.1): ELVIRA, the paper's, by default.
+  const InterfaceReconstructionEntry* reconstruction = &interfaceReconstruction("elvira");
 };
 
 /// What one step did, over the whole level (global reductions).

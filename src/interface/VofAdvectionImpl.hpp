@@ -94,7 +94,8 @@ void VofAdvection<D>::reconstructBox(const LevelData<D>& frac, int l, const Box<
   p.planes.resize(p.comp.size());
   for (std::size_t q = 0; q < p.comp.size(); ++q) {
     if (p.planes[q].box() != region || p.planes[q].nComp() != D + 1) p.planes[q].define(region, D + 1);
-    reconstructInterfaces<D>(frac[l], p.comp[q], region, frac.domain().dx(), p.planes[q]);
+    reconstructInterfaces<D>(frac[l], p.comp[q], region, frac.domain().dx(), p.planes[q], kMixedTolerance,
+                             opt_.reconstruction->template fit<D>());
   }
 }
 

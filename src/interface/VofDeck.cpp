@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "interface/InterfaceReconstruction.hpp"
 #include "io/DeckSchema.hpp"
 
 namespace cesf::interface {
@@ -21,6 +22,9 @@ void registerVofKeys(io::Schema& s) {
   v.add(KeySpec::real("floor", "epsilon of eq. (27): fractions <= epsilon become 0, >= 1 - epsilon become 1 [-]")
             .byDefault(1e-7)
             .in(NumRange::closedOpen(0, 0.5)));
+  v.add(KeySpec::string("reconstruction", "the plane fit of the mixed cells (§3.1)")
+            .byDefault(std::string("elvira"))
+            .fromRegistry(interfaceReconstructions()));
   v.add(KeySpec::boolean("facets", "write the PLIC facets (VTK polydata and a gnuplot polygon file) with every "
                                    "plotfile")
             .byDefault(false));

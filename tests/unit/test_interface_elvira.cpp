@@ -10,12 +10,16 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
 #include <random>
 
 #include "core/Error.hpp"
 #include "grid/Box.hpp"
 #include "grid/FArray.hpp"
 #include "interface/Elvira.hpp"
+#include "interface/InterfaceReconstruction.hpp"
 #include "interface/PlaneCell.hpp"
 
 using namespace cesf;
@@ -692,4 +696,73 @@ TEST_CASE("reconstructInterfaces: preconditions", "[interface][elvira]") {
   FArray<3> few(inner, 3);  // needs D + 1 = 4 components
   CHECK_THROWS_AS(reconstructInterfaces<3>(frac2, 0, inner, RVec<3>{1, 1, 1}, few), LogicError);
   CHECK_THROWS_AS(reconstructInterfaces<3>(frac2, 1, inner, RVec<3>{1, 1, 1}, planes), LogicError);
+}
+
+TEST_CASE("Youngs' reconstruction: grid-aligned planes exactly, oblique ones within its known normal error",
+          "[interface][youngs]") {
+  // Grid-aligned planes: the differences across the plane are the only nonzero ones, so
+  // n = ±e_d exactly and α follows from the centre fraction (round-off, kPlaneTol).
+  for (int d = 0; d < 3; ++d)
+    for (Real s : {1.0, -1.0})
+      for (Real a : {0.1, 0.5, 0.83}) {
+        RVec<3> n{0, 0, 0};
+        n[d] = s;
+        const RVec<3> h{1.0, 0.7, 1.3};
+        const Real alpha = s > 0 ? a * h[d] : -a * h[d];
+        const PlaneFit<3> y = youngs<3>(planeStencil<3>(n, alpha, h), h);
+        for (int e = 0; e < 3; ++e) CHECK(std::abs(y.n[e] - n[e]) <= kPlaneTol);
+        CHECK(std::abs(y.alpha - alpha) <= kPlaneTol);
+      }
+  // Oblique planes: Youngs' normal is off by a fixed angle (a plane is scale-free, so it
+  // does not shrink with h); over angles in 1° steps and 19 positions through the centre
+  // cell the largest is 3.42° in 2D, and 3.47° in 3D over 5° steps of both angles and
+  // 9 positions: bound 4°. ELVIRA reproduces the same planes (kPlaneTol).
+  Real worst2 = 0, worst3 = 0;
+  for (int ia = 0; ia <= 90; ++ia)
+    for (int io = 1; io < 20; ++io) {
+      const Real th = ia * std::numbers::pi / 180;
+      const RVec<2> n{std::cos(th), std::sin(th)}, h{1.0, 1.0};
+      const Real alpha = (n[0] + n[1]) * io / 20.0;
+      const FractionStencil<2> f = planeStencil<2>(n, alpha, h);
+      const PlaneFit<2> y = youngs<2>(f, h), e = elvira<2>(f, h);
+      worst2 = std::max(worst2, std::acos(std::min<Real>(1, y.n[0] * n[0] + y.n[1] * n[1])) * 180 / std::numbers::pi);
+      CHECK(std::abs(e.n[0] - n[0]) + std::abs(e.n[1] - n[1]) <= 2 * kPlaneTol);
+    }
+  for (int ia = 0; ia <= 90; ia += 5)
+    for (int ib = 0; ib <= 90; ib += 5)
+      for (int io = 1; io < 10; ++io) {
+        const Real th = ia * std::numbers::pi / 180, ph = ib * std::numbers::pi / 180;
+        const RVec<3> n{std::cos(th) * std::sin(ph), std::sin(th) * std::sin(ph), std::cos(ph)}, h{1.0, 1.0, 1.0};
+        const Real alpha = (n[0] + n[1] + n[2]) * io / 10.0;
+        const FractionStencil<3> f = planeStencil<3>(n, alpha, h);
+        if (!(f[kCentreIdx<3>] > kMixedTolerance && f[kCentreIdx<3>] < 1 - kMixedTolerance)) continue;
+        const PlaneFit<3> y = youngs<3>(f, h);
+        const Real c = y.n[0] * n[0] + y.n[1] * n[1] + y.n[2] * n[2];
+        worst3 = std::max(worst3, std::acos(std::min<Real>(1, c)) * 180 / std::numbers::pi);
+      }
+  CHECK(worst2 <= 4.0);
+  CHECK(worst3 <= 4.0);
+  CHECK(worst2 > 1.0);  // and it is Youngs' normal, not ELVIRA's
+  // The registry: ELVIRA first (the default of vof.reconstruction), then Youngs; the box
+  // loop runs the fit it is given.
+  CHECK(interfaceReconstructions().names() == std::vector<std::string>{"elvira", "youngs"});
+  CHECK(interfaceReconstruction("youngs").fit<2>() == &youngs<2>);
+  CHECK_THROWS_WITH(interfaceReconstruction("plic"), Catch::Contains("\"elvira\", \"youngs\""));
+  const Real th = 0.5;
+  const RVec<2> n{std::cos(th), std::sin(th)}, h{1.0, 1.0};
+  const Box<2> centre(IntVect<2>::zero(), IntVect<2>::zero());
+  Box<2> around = centre;
+  around.grow(1);
+  FArray<2> frac(around, 1, 0.0);
+  const FractionStencil<2> st = planeStencil<2>(n, 0.6, h);
+  forEachCell(around, [&](int i, int j, int k) {
+    frac(IntVect<2>::fromIJK(i, j, k), 0) = st[(i + 1) + 3 * (j + 1)];
+  });
+  FArray<2> planes(centre, 3, 99.0);
+  reconstructInterfaces<2>(frac, 0, centre, h, planes, kMixedTolerance, &youngs<2>);
+  const PlaneFit<2> y = youngs<2>(st, h);
+  const IntVect<2> c0 = IntVect<2>::zero();
+  CHECK(planes(c0, 0) == y.n[0]);
+  CHECK(planes(c0, 1) == y.n[1]);
+  CHECK(planes(c0, 2) == y.alpha);
 }

@@ -14,6 +14,7 @@
 #include "fluid/Reconstruction.hpp"
 #include "fluid/riemann/RiemannSolvers.hpp"
 #include "fluid_test_helpers.hpp"
+#include "interface/InterfaceReconstruction.hpp"
 #include "io/Schema.hpp"
 #include "materials/MaterialsSchema.hpp"
 #include "solid/SolidPhysics.hpp"
@@ -101,6 +102,8 @@ TEST_CASE("registry: every kind of scheme has its table, read by the deck schema
   CHECK(allowed("fluid.reconstruction") == fluidReconstructions().names());
   CHECK(allowed("solid.reconstruction") == solid::solidReconstructions().names());
   CHECK(allowed("advection.velocity.name") == advection::analyticFields().names());
+  CHECK(allowed("vof.reconstruction") == interface::interfaceReconstructions().names());
+  CHECK(allowed("coupled.interface_reconstruction") == interface::interfaceReconstructions().names());
   // Material models are the variants of [[material]], one per registered model.
   const std::string md = s.markdown();
   for (const auto& m : materials::materialModels().entries()) {
