@@ -23,6 +23,7 @@
 #include "materials/MaterialsSchema.hpp"
 #include "parallel/Mpi.hpp"
 #include "setup/RiemannDeck.hpp"
+#include "setup/Shape.hpp"
 #include "solid/SolidDiagnostics.hpp"
 #include "solid/SolidInit.hpp"
 
@@ -40,7 +41,8 @@ inline materials::MaterialDef coupledMaterial(const io::Deck& deck, const std::s
 /// One side of the [riemann] problem as a phase of the level, and its conserved state.
 template <int D>
 coupling::CoupledPhase<D> coupledPhase(const io::Deck& deck, const setup::RiemannSide& side, const BoxLayout<D>& layout,
-                                       const std::array<std::array<BCKind, 2>, D>& kinds, std::vector<Real>& U) {
+                                       const std::array<std::array<BCKind, 2>, D>& kinds, std::vector<Real>& U,
+                                       const materials::Mat3& R) {
   coupling::CoupledPhase<D> p;
   p.name = side.material;
   p.rigid = side.isRigid();
@@ -51,13 +53,13 @@ coupling::CoupledPhase<D> coupledPhase(const io::Deck& deck, const setup::Rieman
     if (!model) throw InputError(fmt::format("material \"{}\" is not an elastic-plastic solid", m.name));
     auto phys = std::make_shared<const solid::SolidPhysics>(model, solid::SolidOptions{});
     U.resize(solid::kNumCons);
-    solid::storeConserved(materials::toConserved(solid::sideState(*model, side)), U.data());
+    solid::storeConserved(materials::toConserved(solid::rotated(solid::sideState(*model, side), R)), U.data());
     p.material = std::make_unique<coupling::PhysicsPhase<D, solid::SolidPhysics>>(layout, phys, kinds);
   } else {
     auto phys = std::make_shared<const fluid::FluidPhysics>(m.fluid, fluid::FluidOptions{});
     materials::FluidPrimitive w;
     w.rho = *side.rho;
-    w.v = side.v;
+    w.v = R * side.v;  // the tube frame's velocity in the grid (eq. 126)
     w.p = side.p ? *side.p : m.fluid->pressure(*side.rho, *side.e);
     w.Q = side.Q;
     const materials::FluidConserved c = materials::toConserved(*m.fluid, w);
@@ -78,9 +80,17 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   for (int d = 0; d < D; ++d) kinds[d] = {bc.kind(d, 0), bc.kind(d, 1)};
   const BoxLayout<D> layout(domain, static_cast<int>(deck.getInt("grid.max_box_size")), mpi::size());
   const setup::RiemannSetup r = setup::readRiemann(deck);
+  // The tube's frame: along x, or along coupled.normal (the sides' states rotated by R).
+  materials::Vec3 normal(1, 0, 0);
+  if (deck.has("coupled.normal")) {
+    const auto nv = deck.getReals("coupled.normal");
+    normal = materials::Vec3(nv[0], nv[1], nv[2]).normalized();
+  }
+  const bool oblique = deck.has("coupled.normal");
+  const materials::Mat3 R = oblique ? solid::tubeRotation(normal) : materials::Mat3::Identity();
   std::array<std::vector<Real>, 2> U0;
-  std::array<coupling::CoupledPhase<D>, 2> phases = {detail::coupledPhase<D>(deck, r.left, layout, kinds, U0[0]),
-                                                     detail::coupledPhase<D>(deck, r.right, layout, kinds, U0[1])};
+  std::array<coupling::CoupledPhase<D>, 2> phases = {detail::coupledPhase<D>(deck, r.left, layout, kinds, U0[0], R),
+                                                     detail::coupledPhase<D>(deck, r.right, layout, kinds, U0[1], R)};
   std::array<std::string, 2> names = {phases[0].name, phases[1].name};
   if (names[0] == names[1]) names[1] += "_right";  // one material on both sides: two phases
   coupling::CoupledOptions co;
@@ -88,18 +98,32 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   co.vof.reconstruction = &interface::interfaceReconstruction(deck.getString("coupled.interface_reconstruction"));
   co.contact = deck.getString("coupled.contact") == "slip" ? coupling::SolidContact::Slip : coupling::SolidContact::Stick;
   co.velocityCorrection = deck.getBool("coupled.velocity_correction");
+  co.curlDiffusion = deck.getReal("coupled.curl_diffusion");
   co.interfaceVelocity = deck.getString("coupled.interface_velocity") == "cells" ? coupling::InterfaceVelocityRule::Cells
                                                                                  : coupling::InterfaceVelocityRule::Neighbourhood;
   const interface::VofOptions& vo = co.vof;
   coupling::CoupledLevel<D> level(layout, std::move(phases), kinds, co);
 
-  // Step 2. Initial data: the plane x = x0, exact cut fractions; each phase's state where
-  // it is, its absent state elsewhere.
+  // Step 2. Initial data: the plane n·x = x0, exact cut fractions (linear in x along x,
+  // the half-space's for a normal); each phase's state where it is, its absent state
+  // elsewhere.
+  const setup::HalfSpace leftSide({normal(0), normal(1), normal(2)}, r.x0);
   for (int l = 0; l < level.fractions().numLocal(); ++l) {
     const View L = level.fractions()[l].view();
     forEachCell(level.fractions().validBox(l), [&](int i, int j, int k) {
-      const Real lo = domain.faceCoord(0, i);
-      Real a = std::clamp((r.x0 - lo) / domain.dx(0), 0.0, 1.0);
+      Real a;
+      if (oblique) {
+        const int idx[3] = {i, j, k};
+        setup::Point plo{0, 0, 0}, phi{0, 0, 0};
+        for (int d = 0; d < D; ++d) {
+          plo[d] = domain.faceCoord(d, idx[d]);
+          phi[d] = plo[d] + domain.dx(d);
+        }
+        a = leftSide.exactFraction(plo, phi, D);
+      } else {
+        const Real lo = domain.faceCoord(0, i);
+        a = std::clamp((r.x0 - lo) / domain.dx(0), 0.0, 1.0);
+      }
       if (a <= vo.floor) a = 0;  // eq. (27) on the initial data too: a plane on a face
       if (a >= 1 - vo.floor) a = 1;  // gives 0 and 1, not their roundings
       L(i, j, k, 0) = a;

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include <fmt/format.h>
+
 #include "interface/InterfaceReconstruction.hpp"
 #include "io/DeckSchema.hpp"
 
@@ -36,7 +38,29 @@ void registerCoupledKeys(io::Schema& s) {
                          "velocities by eq. 28; docs/method.md)")
             .byDefault(std::string("neighbourhood"))
             .oneOf({"neighbourhood", "cells"}));
+  c.add(KeySpec::real("curl_diffusion", "nu of a solid phase's correction g <- g - nu h^2 curl(curl g^T) after each "
+                                        "step in 2D and 3D (§6.2.3, as solid.curl_diffusion), in the cells whose "
+                                        "neighbourhood is all solid; 0 turns it off")
+            .byDefault(0.1)
+            .in(NumRange::closed(0, 1.0 / 6.0)));
+  c.add(KeySpec::reals("normal", "the normal n of the [riemann] plane (need not be unit): the interface is n.x = x0 "
+                                 "with n unit, the left state on n.x < x0; the sides' states are given in the tube "
+                                 "frame (v, g and Fp along n first) and rotated into the grid (eq. 126). Default: x")
+            .optional()
+            .withLength(io::Length::point()));
   io::addPhysicsSection(s, "coupled");
+  s.addRule({"coupled-normal", "coupled.normal is not zero and lies in the grid's directions",
+             [](io::RuleContext& ctx) {
+               auto k = ctx.reals("coupled.normal");
+               if (!k) return;
+               double n2 = 0;
+               for (double x : *k) n2 += x * x;
+               if (n2 == 0) ctx.error("coupled.normal", "coupled.normal must not be zero");
+               for (std::size_t d = static_cast<std::size_t>(ctx.dim()); d < k->size(); ++d)
+                 if ((*k)[d] != 0.0)
+                   ctx.error("coupled.normal", fmt::format("coupled.normal[{}] = {} must be 0 with run.dim = {}", d,
+                                                           (*k)[d], ctx.dim()));
+             }});
   s.addRule({"coupled-riemann", "run.physics = \"coupled\" needs a [riemann] section (its two sides are the phases)",
              [](io::RuleContext& ctx) {
                if (ctx.string("run.physics").value_or("") == "coupled" && !ctx.node("riemann"))

@@ -115,6 +115,16 @@ class MaterialPhase {
   virtual Real maxRate(int l, int i, int j, int k) const = 0;
   /// U of the absent state.
   virtual void absentConserved(Real* U) const = 0;
+  /// The level passes that keep the phase's constraints after the coupled step, given
+  /// the fractions at tⁿ⁺¹ (ghosts filled) and the phase's component `a`: for a solid in
+  /// 2D and 3D the ∇×gᵀ correction of §6.2.3 with strength `curlNu` in the cells whose
+  /// 3^D neighbourhood is all solid, and det g relaxed again there. Collective; a fluid
+  /// has none.
+  virtual void constraintPasses(const LevelData<D>& fractions, int a, Real curlNu) {
+    (void)fractions;
+    (void)a;
+    (void)curlNu;
+  }
   /// The tracing's reach (1 PLM, 2 PPM) for the first-order mask.
   virtual int reach() const = 0;
 };
@@ -157,6 +167,9 @@ struct CoupledOptions {
   SolidContact contact = SolidContact::Stick;  ///< two solids: eq. (132) or (131)
   bool velocityCorrection = false;             ///< eqs. (50)–(52) on the extended states
   InterfaceVelocityRule interfaceVelocity = InterfaceVelocityRule::Neighbourhood;
+  /// ν of a solid phase's ∇×gᵀ correction after each step in 2D and 3D (§6.2.3,
+  /// solid/CurlCorrection.hpp), in the cells whose neighbourhood is all solid; 0 turns it off.
+  Real curlDiffusion = 0.1;
 };
 
 /// Two phases on one layout and their coupled step (see the file comment).

@@ -458,6 +458,14 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     });
     rep.unplaced[a] = mpi::orderedSum(ids, lostByBox, layout_.size(), nc);  // same boxes, same order as ids
   }
+  // Step 8. The constraint passes of the phases (§6.2.3: a solid's ∇×gᵀ correction in
+  // 2D and 3D), on the fractions at tⁿ⁺¹ with fresh ghosts.
+  if (D > 1 && options_.curlDiffusion > 0) {
+    frac_.exchange();
+    scalarBC_.fill(frac_);
+    for (int a = 0; a < 2; ++a)
+      if (MaterialPhase<D>* m = phases_[a].material.get()) m->constraintPasses(frac_, a, options_.curlDiffusion);
+  }
   rep.interfaceCells = interfaces_;
   rep.separatedCells = separated_;
   rep.unresolvedFB = mpi::allSumInt(rep.unresolvedFB);

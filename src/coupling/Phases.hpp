@@ -21,6 +21,7 @@
 #include "fluid/FluidPhysics.hpp"
 #include "fluid/FluidPhysicsImpl.hpp"
 #include "hydro/LevelIntegratorImpl.hpp"
+#include "solid/CurlCorrection.hpp"
 #include "solid/SolidPhysics.hpp"
 #include "solid/SolidPhysicsImpl.hpp"
 
@@ -181,6 +182,28 @@ class PhysicsPhase final : public MaterialPhase<D> {
     return kSolid ? SourcePlacement::AfterRedistribution : SourcePlacement::BeforeRedistribution;
   }
 
+  void constraintPasses(const LevelData<D>& fractions, int a, Real curlNu) override {
+    if constexpr (kSolid && D > 1) {
+      if (curlNu == 0) return;
+      if (!corrected_) corrected_ = std::make_unique<LevelData<D>>(U_.layout(), 1, 0);
+      fillGhosts();
+      solid::curlCorrection<D>(U_, curlNu, fractions, a, *corrected_);
+      // det g relaxed again where g changed (the correction keeps ρ, so ρ/ρ₀ is the target).
+      for (int l = 0; l < U_.numLocal(); ++l) {
+        const ConstView c = (*corrected_)[l].constView();
+        forEachCell(U_.validBox(l), [&](int i, int j, int k) {
+          if (c(i, j, k, 0) == 0) return;
+          const IntVect<D> p = IntVect<D>::fromIJK(i, j, k);
+          phys_->relaxDetG(Box<D>(p, p), U_[l].view());
+        });
+      }
+    } else {
+      (void)fractions;
+      (void)a;
+      (void)curlNu;
+    }
+  }
+
   Real maxRate(int l, int i, int j, int k) const override {
     const Box<D> one(IntVect<D>::fromIJK(i, j, k), IntVect<D>::fromIJK(i, j, k));
     return phys_->template maxRate<D>(one, U_[l].view(), U_.domain().dx());
@@ -208,6 +231,7 @@ class PhysicsPhase final : public MaterialPhase<D> {
   PhysBC<D> bc_, carriedBC_;
   LevelData<D> U_;
   std::unique_ptr<LevelData<D>> carried_;
+  std::unique_ptr<LevelData<D>> corrected_;  ///< the cells the last ∇×gᵀ correction changed
   hydro::UnsplitGodunov<D, Physics> driver_;
   ExtensionSpec spec_;
 };

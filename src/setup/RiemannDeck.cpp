@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <set>
+#include <vector>
+#include <optional>
+#include <cmath>
 
 #include "core/Error.hpp"
 #include "io/DeckSchema.hpp"
@@ -119,6 +122,31 @@ void registerRiemannKeys(io::Schema& s) {
                const auto x0 = c.real("riemann.x0");
                if (!x0) return;
                const std::string physics = c.string("run.physics").value_or("");
+               // An oblique plane n.x = x0 (n unit) must cut the domain: x0 between the
+               // smallest and the largest n.x over its corners.
+               std::optional<std::vector<double>> nv;
+               if (physics == "coupled") nv = c.reals("coupled.normal");
+               if (physics == "solid" && c.string("solid.init.kind").value_or("") == "riemann")
+                 nv = c.reals("solid.init.normal");
+               if (nv) {
+                 double n2 = 0;
+                 for (double x : *nv) n2 += x * x;
+                 if (!(n2 > 0)) return;  // the normal's own rule reports it
+                 const auto lo = c.reals("grid.lo"), hi = c.reals("grid.hi");
+                 double mn = 0, mx = 0;
+                 for (int d = 0; d < c.dim() && d < static_cast<int>(nv->size()); ++d) {
+                   const double a = lo && d < static_cast<int>(lo->size()) ? (*lo)[d] : 0.0;
+                   const double b = hi && d < static_cast<int>(hi->size()) ? (*hi)[d] : 1.0;
+                   const double nd = (*nv)[d] / std::sqrt(n2);
+                   mn += std::min(nd * a, nd * b);
+                   mx += std::max(nd * a, nd * b);
+                 }
+                 if (!(*x0 > mn && *x0 < mx))
+                   c.error("riemann.x0", fmt::format("riemann.x0 = {} puts the plane n.x = x0 outside the domain: "
+                                                     "allowed {} < x0 < {} for this normal",
+                                                     *x0, mn, mx));
+                 return;
+               }
                std::string axis = "x";
                if ((physics == "fluid" || physics == "solid") &&
                    c.string(physics + ".init.kind").value_or("") == "riemann")

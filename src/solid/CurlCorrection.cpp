@@ -36,8 +36,11 @@ Real cornerDerivative(const int n[3], int a, Real dxa, F&& f) {
 
 }  // namespace
 
-template <int D>
-void curlCorrection(LevelData<D>& U, Real nu) {
+namespace {
+
+/// The correction on the valid cells of U where `keep(l, i, j, k)` holds.
+template <int D, class Keep>
+void curlCorrectionWhere(LevelData<D>& U, Real nu, Keep&& keep) {
   if (nu == 0 || D == 1) return;
   for (int d = 0; d < D; ++d) CESF_REQUIRE(U.ghost()[d] >= 1, "curlCorrection: U needs at least one ghost cell");
   const ProblemDomain<D>& dom = U.domain();
@@ -72,6 +75,7 @@ void curlCorrection(LevelData<D>& U, Real nu) {
     // them (cell i lies between the nodes i − 1 and i), and g_μβ −= ν h² (∇×ω_μ)_β.
     const ConstView wc = omega.constView();
     forEachCell(valid, [&](int i, int j, int k) {
+      if (!keep(l, i, j, k)) return;
       const int n[3] = {i - (D > 0), j - (D > 1), k - (D > 2)};
       Real dw[3][3][3] = {};  // dw[α][μ][γ] = ∂_α ω_μγ
       for (int a = 0; a < D; ++a)
@@ -86,8 +90,36 @@ void curlCorrection(LevelData<D>& U, Real nu) {
   }
 }
 
+}  // namespace
+
+template <int D>
+void curlCorrection(LevelData<D>& U, Real nu) {
+  curlCorrectionWhere<D>(U, nu, [](int, int, int, int) { return true; });
+}
+
+template <int D>
+void curlCorrection(LevelData<D>& U, Real nu, const LevelData<D>& fractions, int comp, LevelData<D>& corrected) {
+  for (int l = 0; l < corrected.numLocal(); ++l) corrected[l].setVal(0);
+  if (nu == 0 || D == 1) return;
+  for (int d = 0; d < D; ++d)
+    CESF_REQUIRE(fractions.ghost()[d] >= 1, "curlCorrection: the fractions need at least one ghost cell");
+  curlCorrectionWhere<D>(U, nu, [&](int l, int i, int j, int k) {
+    const ConstView f = fractions[l].constView();
+    const int r1 = D > 1 ? 1 : 0, r2 = D > 2 ? 1 : 0;
+    for (int c = -r2; c <= r2; ++c)
+      for (int b = -r1; b <= r1; ++b)
+        for (int a = -1; a <= 1; ++a)
+          if (f(i + a, j + b, k + c, comp) < 1) return false;
+    corrected[l].view()(i, j, k, 0) = 1;
+    return true;
+  });
+}
+
 template void curlCorrection<1>(LevelData<1>&, Real);
 template void curlCorrection<2>(LevelData<2>&, Real);
 template void curlCorrection<3>(LevelData<3>&, Real);
+template void curlCorrection<1>(LevelData<1>&, Real, const LevelData<1>&, int, LevelData<1>&);
+template void curlCorrection<2>(LevelData<2>&, Real, const LevelData<2>&, int, LevelData<2>&);
+template void curlCorrection<3>(LevelData<3>&, Real, const LevelData<3>&, int, LevelData<3>&);
 
 }  // namespace cesf::solid

@@ -29,4 +29,12 @@ namespace cesf::solid {
 template <int D>
 void curlCorrection(LevelData<D>& U, Real nu);
 
+/// The same on the cells of a phase in a coupled level: only the valid cells whose 3^D
+/// neighbourhood is all this phase (component `comp` of `fractions` equal to 1, ghosts
+/// filled), the stencil then reading the phase's own states only (no extended or absent
+/// state). Returns nothing; the corrected cells are those of `corrected` (set to 1, the
+/// others 0; one component, on U's layout) so that the caller relaxes det g there.
+template <int D>
+void curlCorrection(LevelData<D>& U, Real nu, const LevelData<D>& fractions, int comp, LevelData<D>& corrected);
+
 }  // namespace cesf::solid

@@ -125,3 +125,11 @@ add_test(NAME cli_mpi_redirected_log_lines
           -DDECK=${CMAKE_SOURCE_DIR}/verification/shock-tubes/sod.toml -DOUT=${CMAKE_BINARY_DIR}/test-mpi-log-lines
           -P ${CMAKE_SOURCE_DIR}/tests/scripts/check_mpi_log_lines.cmake)
 set_tests_properties(cli_mpi_redirected_log_lines PROPERTIES TIMEOUT 120 PROCESSORS 2 ENVIRONMENT "${CESF_MPIEXEC_ENV}")
+
+# The coupled solver with the interface at 30° to a 2D grid (Table II inert, coupled.normal)
+# is as accurate along the normal as the 1D run at the same cell size (check_oblique.py).
+add_test(NAME coupled_oblique_table2_30deg
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_oblique.py $<TARGET_FILE:cesf>
+          $<TARGET_FILE:cesf-exact> ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-30deg.toml
+          ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml 100 ${CMAKE_BINARY_DIR}/test-coupled-oblique)
+set_tests_properties(coupled_oblique_table2_30deg PROPERTIES TIMEOUT 300)
