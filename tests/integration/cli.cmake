@@ -133,3 +133,9 @@ add_test(NAME coupled_oblique_table2_30deg
           $<TARGET_FILE:cesf-exact> ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-30deg.toml
           ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml 100 ${CMAKE_BINARY_DIR}/test-coupled-oblique)
 set_tests_properties(coupled_oblique_table2_30deg PROPERTIES TIMEOUT 300)
+# The same for Table III: the free surface of compressed copper at 30° to the grid.
+add_test(NAME coupled_oblique_table3_30deg
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_oblique.py $<TARGET_FILE:cesf>
+          $<TARGET_FILE:cesf-exact> ${CMAKE_SOURCE_DIR}/verification/solid-vacuum/table3-coupled-30deg.toml
+          ${CMAKE_SOURCE_DIR}/verification/solid-vacuum/table3-coupled.toml 100 ${CMAKE_BINARY_DIR}/test-coupled-oblique-3)
+set_tests_properties(coupled_oblique_table3_30deg PROPERTIES TIMEOUT 300)
