@@ -131,11 +131,20 @@ set_tests_properties(cli_mpi_redirected_log_lines PROPERTIES TIMEOUT 120 PROCESS
 add_test(NAME coupled_oblique_table2_30deg
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_oblique.py $<TARGET_FILE:cesf>
           $<TARGET_FILE:cesf-exact> ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-30deg.toml
-          ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml 100 ${CMAKE_BINARY_DIR}/test-coupled-oblique)
+          ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml 100 ${CMAKE_BINARY_DIR}/test-coupled-oblique
+          50,60)
 set_tests_properties(coupled_oblique_table2_30deg PROPERTIES TIMEOUT 300)
 # The same for Table III: the free surface of compressed copper at 30° to the grid.
 add_test(NAME coupled_oblique_table3_30deg
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_oblique.py $<TARGET_FILE:cesf>
           $<TARGET_FILE:cesf-exact> ${CMAKE_SOURCE_DIR}/verification/solid-vacuum/table3-coupled-30deg.toml
-          ${CMAKE_SOURCE_DIR}/verification/solid-vacuum/table3-coupled.toml 100 ${CMAKE_BINARY_DIR}/test-coupled-oblique-3)
+          ${CMAKE_SOURCE_DIR}/verification/solid-vacuum/table3-coupled.toml 100 ${CMAKE_BINARY_DIR}/test-coupled-oblique-3
+          50,60)
 set_tests_properties(coupled_oblique_table3_30deg PROPERTIES TIMEOUT 300)
+# And Table II along a body diagonal of a 3D grid (48³ cells of 2.5 mm; about 2 minutes).
+add_test(NAME coupled_oblique_table2_diagonal_3d
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_oblique.py $<TARGET_FILE:cesf>
+          $<TARGET_FILE:cesf-exact> ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-diagonal-3d.toml
+          ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml 40 ${CMAKE_BINARY_DIR}/test-coupled-oblique-3d
+          60,60,60)
+set_tests_properties(coupled_oblique_table2_diagonal_3d PROPERTIES TIMEOUT 900)
