@@ -28,6 +28,10 @@ them, the 1D ones at 1.17, 0.99, 0.96: the oblique free surface lags, see
 verification/solid-vacuum/README.md). The copper's velocity left unrotated
 (in the grid frame: a wrong state rotation) gives errors 9–20 times the 1D ones (ρ 0.29,
 u_n 0.26, P 2.0 at N = 100), far outside the bound.
+
+Also checked: the oblique plane cuts cells down to the floor 1e-7 of eq. (27) (measured
+1.0e-7 in every case), and no step is shortened by them (every step but the last at the
+deck's CFL number); the ledger's residual is reported (4e-15 in 2D, 1.2e-13 in 3D).
 """
 import csv
 import glob
@@ -109,6 +113,23 @@ for k in e1:
     print(f"{k}: {dim}D oblique {e2[k]:.3e}, 1D {e1[k]:.3e}, ratio {ratio:.2f} (bound {BOUND:.2f})")
     if not ratio <= BOUND:
         bad.append(k)
+# Tiny cut cells: an oblique plane cuts cells at every offset, down to the floor of eq. 27
+# (1e-7); they must neither shorten the step (every step but the last, which lands on
+# t_end, at the deck's CFL number: the stable step of §5.4 ignores the fractions) nor
+# break conservation (the ledger: the run itself stops above 1e-10; reported here).
+import json  # noqa: E402
+with open(f"{work}/md/summary.json") as f:
+    summary = json.load(f)
+smallest = summary["metrics"]["coupled.smallest_fraction"]
+cfl = deckmd["run"]["cfl"]
+steps = [line.split() for line in open(f"{work}/md/run.log") if not line.startswith("#") and line.strip()]
+short = [st[0] for st in steps[:-1] if abs(float(st[3]) - cfl) > 5e-5]  # printed to 4 decimals
+print(f"smallest fraction {smallest:.3e}; {len(steps)} steps, {len(short)} shorter than CFL {cfl} before the last; "
+      f"ledger residual at most {summary['metrics']['ledger.residual_max']:.1e}")
+if not smallest < 1e-5:
+    bad.append(f"no tiny cut cell (smallest fraction {smallest:.3e}): the case does not test them")
+if short:
+    bad.append(f"steps {short[:5]} ran below the CFL number: small cells limited the step")
 if bad:
-    print("the oblique run is not as accurate as the 1D one in " + ", ".join(bad))
+    print("the oblique run fails: " + "; ".join(bad))
     sys.exit(1)
