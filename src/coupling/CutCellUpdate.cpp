@@ -50,6 +50,16 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
   });
   if (unplaced)
     for (int n = 0; n < ncomp; ++n) unplaced[n] = 0;
+  // Step 1b. Which cells of g1 have a deficit at all: deficits live next to interfaces,
+  // so most cells gather nothing (skipping a zero deficit adds nothing but the sign of a
+  // zero: exact).
+  FArray<D> has(g1, 1, 0.0);
+  const View hv = has.view();
+  forEachCell(g1, [&](int i, int j, int k) {
+    bool any = false;
+    for (int n = 0; n < ncomp; ++n) any = any || deficit(i, j, k, n) != 0;
+    hv(i, j, k) = any ? 1 : 0;
+  });
   // Step 2. Eq. (16) as a gather: each cell takes w_c δM_l / W_l from every neighbour l.
   forEachCell(cells, [&](int i, int j, int k) {
     const Real wc = weight(i, j, k);
@@ -59,7 +69,7 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
     if (!(wc > 0)) return;
     forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) {
       const Real Wl = w(a, b, c);
-      if (!(Wl > 0)) return;
+      if (!(Wl > 0) || hv(a, b, c) == 0) return;
       const Real s = wc / Wl;
       for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) += s * deficit(a, b, c, n);
     });
