@@ -312,7 +312,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   // A rigid wall at rest does not move: the fractions stay (the interface velocity at
   // its faces is 0 by eq. 153, but eq. 28 would average in the fluid's).
   const bool wall = phases_[0].rigid || phases_[1].rigid;
-  if (!wall) rep.vof = vof_.advance(frac_, dt, fv);
+  if (!wall) rep.vof = vof_.advance(frac_, dt, fv, planes0);  // the tⁿ planes of Step 3
   const auto planes1 = vof_.planesOfLevel(frac_, 1);  // (fills the fractions' ghosts)
 
   // Steps 5–7 for each material phase.

@@ -101,6 +101,12 @@ class VofAdvection {
   /// ELVIRA can reach; exchanges ghosts: collective).
   std::vector<Planes> planesOfLevel(LevelData<D>& frac, int grow = 0) const;
 
+  /// advance(frac, dt, u, moduli) with the tⁿ planes given: `planes0` must be
+  /// planesOfLevel(frac, 1) of these same fractions (the coupled step has them from its
+  /// interface problems), which saves reconstructing them again; the result is the same.
+  VofStepStats advance(LevelData<D>& frac, Real dt, const FaceVelocities& u, const std::vector<Planes>& planes0,
+                       const LevelData<D>* moduli = nullptr);
+
   const VofOptions& options() const { return opt_; }
 
  private:
@@ -111,7 +117,8 @@ class VofAdvection {
   using VelocityOf = std::function<std::array<ConstView, D>(int l)>;
   Real stableRate(LevelData<D>& frac, const std::vector<FArray<D>>& near, const VelocityOf& u) const;
   std::vector<FArray<D>> cellsNearInterfaces(LevelData<D>& frac) const;
-  VofStepStats advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& u, const LevelData<D>* moduli);
+  VofStepStats advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& u, const LevelData<D>* moduli,
+                           const std::vector<Planes>* planes0 = nullptr);
   advection::FaceVelocityCache<D>& cache();
 
   const PhysBC<D>& bc_;

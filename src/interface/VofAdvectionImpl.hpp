@@ -125,7 +125,22 @@ VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVel
 }
 
 template <int D>
-VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& uOf, const LevelData<D>* moduli) {
+VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVelocities& u,
+                                      const std::vector<Planes>& planes0, const LevelData<D>* moduli) {
+  CESF_REQUIRE(static_cast<int>(u.size()) == frac.numLocal() && static_cast<int>(planes0.size()) == frac.numLocal(),
+               "VofAdvection::advance: one FaceVelocity and one set of planes per local box");
+  for (int l = 0; l < frac.numLocal(); ++l) {
+    CESF_REQUIRE(u[l].cells().contains(grow(frac.validBox(l), 1)),
+                 "VofAdvection::advance: the face velocities must cover the valid cells grown by 1");
+    for (const auto& p : planes0[l].planes)
+      CESF_REQUIRE(p.box() == grow(frac.validBox(l), 1), "VofAdvection::advance: planes0 must be planesOfLevel(frac, 1)");
+  }
+  return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli, &planes0);
+}
+
+template <int D>
+VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& uOf, const LevelData<D>* moduli,
+                                          const std::vector<Planes>* planes0) {
   CESF_REQUIRE(frac.ghost().min() >= ghostWidth(), "VofAdvection::advance: the fractions have too few ghost cells");
   CESF_REQUIRE(frac.nComp() >= 2, "VofAdvection::advance: needs at least two phases");
   const int nPh = frac.nComp();
@@ -138,7 +153,7 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
   std::vector<int> boxIds;
   std::vector<std::vector<Real>> flooredByBox;
   long mixed = 0;
-  Planes planes;
+  Planes own;
   std::array<FArray<D>, D> flux;
   std::vector<Real> lt(nPh), lm(nPh);
   for (int l = 0; l < frac.numLocal(); ++l) {
@@ -146,7 +161,8 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
     // Step 2. The cells that can change (markActiveCells), and the tⁿ planes (§3.1) of
     // the valid cells and their neighbours.
     markActiveCells<D>(frac[l].view(), nPh, vb, 2, active_);
-    reconstructBox(frac, l, grow(vb, 1), planes);
+    if (!planes0) reconstructBox(frac, l, grow(vb, 1), own);
+    const Planes& planes = planes0 ? (*planes0)[l] : own;
     forEachCell(vb, [&](int i, int j, int k) {
       bool m = false;
       for (const auto& p : planes.planes)
