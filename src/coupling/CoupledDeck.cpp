@@ -2,8 +2,6 @@
 
 #include <string>
 
-#include <fmt/format.h>
-
 #include "interface/InterfaceReconstruction.hpp"
 #include "io/DeckSchema.hpp"
 
@@ -50,17 +48,7 @@ void registerCoupledKeys(io::Schema& s) {
             .withLength(io::Length::point()));
   io::addPhysicsSection(s, "coupled");
   s.addRule({"coupled-normal", "coupled.normal is not zero and lies in the grid's directions",
-             [](io::RuleContext& ctx) {
-               auto k = ctx.reals("coupled.normal");
-               if (!k) return;
-               double n2 = 0;
-               for (double x : *k) n2 += x * x;
-               if (n2 == 0) ctx.error("coupled.normal", "coupled.normal must not be zero");
-               for (std::size_t d = static_cast<std::size_t>(ctx.dim()); d < k->size(); ++d)
-                 if ((*k)[d] != 0.0)
-                   ctx.error("coupled.normal", fmt::format("coupled.normal[{}] = {} must be 0 with run.dim = {}", d,
-                                                           (*k)[d], ctx.dim()));
-             }});
+             [](io::RuleContext& ctx) { io::checkVectorInGrid(ctx, "coupled.normal"); }});
   s.addRule({"coupled-riemann", "run.physics = \"coupled\" needs a [riemann] section (its two sides are the phases)",
              [](io::RuleContext& ctx) {
                if (ctx.string("run.physics").value_or("") == "coupled" && !ctx.node("riemann"))

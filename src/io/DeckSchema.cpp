@@ -56,6 +56,16 @@ void addPhysicsSection(Schema& s, const std::string& physics) {
              }});
 }
 
+void checkVectorInGrid(RuleContext& c, const std::string& key) {
+  auto k = c.reals(key);
+  if (!k) return;
+  double n2 = 0;
+  for (double x : *k) n2 += x * x;
+  if (n2 == 0) c.error(key, fmt::format("{} must not be zero", key));
+  for (std::size_t d = static_cast<std::size_t>(c.dim()); d < k->size(); ++d)
+    if ((*k)[d] != 0.0) c.error(key, fmt::format("{}[{}] = {} must be 0 with run.dim = {}", key, d, (*k)[d], c.dim()));
+}
+
 std::string checkIdentifier(const toml::node& n) {
   const auto* s = n.as_string();
   if (!s) return {};

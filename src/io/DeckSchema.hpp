@@ -54,4 +54,8 @@ void checkSinglePhaseMaterial(RuleContext& c, const std::string& phase,
 /// section.
 void addPhysicsSection(Schema& s, const std::string& physics);
 
+/// Rule helper: the vector key `key` (at most 3 components, e.g. a normal or a
+/// wavevector), if given, is not zero and has no component beyond run.dim.
+void checkVectorInGrid(RuleContext& c, const std::string& key);
+
 }  // namespace cesf::io

@@ -140,13 +140,25 @@ P readParams(const toml::table& t, P base, const std::vector<Param<P>>& params, 
   return base;
 }
 
+/// The entry of a model without presets: its parameters as a variant of [[material]],
+/// and `make(params)` its EOS; a preset named for it is refused.
+template <class P, class Make>
+MaterialModelEntry presetlessModel(const char* model, const char* description, const std::vector<Param<P>>& params,
+                                   Make make) {
+  return {model, description,
+          [&params](io::TableSpec& m, const MaterialModelEntry& e) {
+            addVariant(m, e.name.c_str(), e.description.c_str(), params, {});
+          },
+          [&params, make, model = std::string(model)](const toml::table& t, const std::optional<std::string>& preset,
+                                                       const std::string& name) {
+            if (preset) throw InputError(fmt::format("preset \"{}\" is not a {} preset (there are none)", *preset, model));
+            return MaterialDef{name, model, make(readParams(t, P{}, params, false, name)), nullptr};
+          }};
+}
+
 }  // namespace
 
 Registry<MaterialModelEntry>& materialModels() {
-  // A model without presets refuses one (presets belong to the models of Table I).
-  auto noPreset = [](const std::string& model, const std::optional<std::string>& preset) {
-    if (preset) throw InputError(fmt::format("preset \"{}\" is not a {} preset (there are none)", *preset, model));
-  };
   static Registry<MaterialModelEntry> r(
       "material model",
       {
@@ -167,24 +179,14 @@ Registry<MaterialModelEntry>& materialModels() {
                  readParams(t, preset ? solidPreset(*preset) : SolidParams{}, solidParams(), preset.has_value(), name);
              return MaterialDef{name, "elastic-plastic-solid", nullptr, std::make_shared<ElasticPlasticSolid>(p)};
            }},
-          {"ideal-gas", "Ideal gas P = (γ-1)ρ𝓔 (eqs. 102-105 without chemistry).",
-           [](io::TableSpec& m, const MaterialModelEntry& e) {
-             addVariant(m, e.name.c_str(), e.description.c_str(), idealParams(), {});
-           },
-           [noPreset](const toml::table& t, const std::optional<std::string>& preset, const std::string& name) {
-             noPreset("ideal-gas", preset);
-             const IdealGasParams p = readParams(t, IdealGasParams{}, idealParams(), false, name);
-             return MaterialDef{name, "ideal-gas", std::make_shared<ReactingIdealGas>(p.asGasParams(), "ideal-gas"), nullptr};
-           }},
-          {"stiffened-gas", "Stiffened gas P = (γ-1)ρ𝓔 - γP∞ (docs/adding-a-scheme.md).",
-           [](io::TableSpec& m, const MaterialModelEntry& e) {
-             addVariant(m, e.name.c_str(), e.description.c_str(), stiffenedParams(), {});
-           },
-           [noPreset](const toml::table& t, const std::optional<std::string>& preset, const std::string& name) {
-             noPreset("stiffened-gas", preset);
-             const StiffenedGasParams p = readParams(t, StiffenedGasParams{}, stiffenedParams(), false, name);
-             return MaterialDef{name, "stiffened-gas", std::make_shared<StiffenedGas>(p), nullptr};
-           }},
+          presetlessModel("ideal-gas", "Ideal gas P = (γ-1)ρ𝓔 (eqs. 102-105 without chemistry).", idealParams(),
+                          [](const IdealGasParams& p) -> std::shared_ptr<const FluidEos> {
+                            return std::make_shared<ReactingIdealGas>(p.asGasParams(), "ideal-gas");
+                          }),
+          presetlessModel("stiffened-gas", "Stiffened gas P = (γ-1)ρ𝓔 - γP∞ (docs/adding-a-scheme.md).",
+                          stiffenedParams(), [](const StiffenedGasParams& p) -> std::shared_ptr<const FluidEos> {
+                            return std::make_shared<StiffenedGas>(p);
+                          }),
       });
   return r;
 }

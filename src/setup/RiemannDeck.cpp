@@ -2,10 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <set>
 #include <vector>
-#include <optional>
-#include <cmath>
 
 #include "core/Error.hpp"
 #include "io/DeckSchema.hpp"
@@ -122,6 +123,11 @@ void registerRiemannKeys(io::Schema& s) {
                const auto x0 = c.real("riemann.x0");
                if (!x0) return;
                const std::string physics = c.string("run.physics").value_or("");
+               // The domain's extent along direction d (grid.lo and grid.hi default to 0 and 1).
+               const auto lo = c.reals("grid.lo"), hi = c.reals("grid.hi");
+               auto bound = [&](const std::optional<std::vector<double>>& v, int d, double dflt) {
+                 return v && d < static_cast<int>(v->size()) ? (*v)[d] : dflt;
+               };
                // An oblique plane n.x = x0 (n unit) must cut the domain: x0 between the
                // smallest and the largest n.x over its corners.
                std::optional<std::vector<double>> nv;
@@ -132,14 +138,11 @@ void registerRiemannKeys(io::Schema& s) {
                  double n2 = 0;
                  for (double x : *nv) n2 += x * x;
                  if (!(n2 > 0)) return;  // the normal's own rule reports it
-                 const auto lo = c.reals("grid.lo"), hi = c.reals("grid.hi");
                  double mn = 0, mx = 0;
                  for (int d = 0; d < c.dim() && d < static_cast<int>(nv->size()); ++d) {
-                   const double a = lo && d < static_cast<int>(lo->size()) ? (*lo)[d] : 0.0;
-                   const double b = hi && d < static_cast<int>(hi->size()) ? (*hi)[d] : 1.0;
-                   const double nd = (*nv)[d] / std::sqrt(n2);
-                   mn += std::min(nd * a, nd * b);
-                   mx += std::max(nd * a, nd * b);
+                   const double nd = (*nv)[d] / std::sqrt(n2), a = nd * bound(lo, d, 0.0), b = nd * bound(hi, d, 1.0);
+                   mn += std::min(a, b);
+                   mx += std::max(a, b);
                  }
                  if (!(*x0 > mn && *x0 < mx))
                    c.error("riemann.x0", fmt::format("riemann.x0 = {} puts the plane n.x = x0 outside the domain: "
@@ -151,10 +154,9 @@ void registerRiemannKeys(io::Schema& s) {
                if ((physics == "fluid" || physics == "solid") &&
                    c.string(physics + ".init.kind").value_or("") == "riemann")
                  axis = c.string(physics + ".init.axis").value_or("x");
-               const std::size_t d = static_cast<std::size_t>(axis[0] - 'x');
-               if (d >= static_cast<std::size_t>(c.dim())) return;  // the axis rule reports it
-               const auto lo = c.reals("grid.lo"), hi = c.reals("grid.hi");
-               const double a = lo && d < lo->size() ? (*lo)[d] : 0.0, b = hi && d < hi->size() ? (*hi)[d] : 1.0;
+               const int d = axis[0] - 'x';
+               if (d >= c.dim()) return;  // the axis rule reports it
+               const double a = bound(lo, d, 0.0), b = bound(hi, d, 1.0);
                if (!(*x0 > a && *x0 < b))
                  c.error("riemann.x0", fmt::format("riemann.x0 = {} is outside the domain along {}: allowed {} < x0 < {} "
                                                    "(grid.lo and grid.hi), so that both states are in it",

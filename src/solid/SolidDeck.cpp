@@ -50,18 +50,6 @@ void checkState(io::RuleContext& c, const std::string& path) {
   }
 }
 
-// A vector key of at most 3 components that must be non-zero and lie in the grid's directions.
-void checkInGrid(io::RuleContext& c, const std::string& key) {
-  auto k = c.reals(key);
-  if (!k) return;
-  double n2 = 0;
-  for (double x : *k) n2 += x * x;
-  if (n2 == 0) c.error(key, fmt::format("{} must not be zero", key));
-  for (std::size_t d = static_cast<std::size_t>(c.dim()); d < k->size(); ++d)
-    if ((*k)[d] != 0.0)
-      c.error(key, fmt::format("{}[{}] = {} must be 0 with run.dim = {}", key, d, (*k)[d], c.dim()));
-}
-
 }  // namespace
 
 void registerSolidKeys(io::Schema& s) {
@@ -164,8 +152,8 @@ void registerSolidKeys(io::Schema& s) {
                if (kind == "regions")
                  for (std::size_t r = 0; r < c.count("solid.init.region"); ++r)
                    checkState(c, fmt::format("solid.init.region[{}]", r));
-               if (kind == "wave") checkInGrid(c, "solid.init.wavevector");
-               if (kind == "riemann" && c.node("solid.init.normal")) checkInGrid(c, "solid.init.normal");
+               if (kind == "wave") io::checkVectorInGrid(c, "solid.init.wavevector");
+               if (kind == "riemann" && c.node("solid.init.normal")) io::checkVectorInGrid(c, "solid.init.normal");
                if (kind == "riemann" && !c.node("solid.init.normal")) {
                  const std::string ax = c.string("solid.init.axis").value_or("x");
                  const int a = ax == "x" ? 0 : ax == "y" ? 1 : 2;
