@@ -38,7 +38,30 @@ inline materials::MaterialDef coupledMaterial(const io::Deck& deck, const std::s
   throw InputError(fmt::format("[riemann] names the material \"{}\", which no [[material]] declares", name));
 }
 
-/// One side of the [riemann] problem as a phase of the level, and its conserved state.
+/// The conserved state of `side` for the material `m` (a fluid's eq. 91, a solid's
+/// eq. 132 variables), its vectors and tensors rotated by R from the tube frame (eq. 126).
+inline std::vector<Real> sideConserved(const materials::MaterialDef& m, const setup::RiemannSide& side,
+                                       const materials::Mat3& R) {
+  std::vector<Real> U;
+  if (m.solid) {
+    auto model = std::dynamic_pointer_cast<const materials::ElasticPlasticSolid>(m.solid);
+    if (!model) throw InputError(fmt::format("material \"{}\" is not an elastic-plastic solid", m.name));
+    U.resize(solid::kNumCons);
+    solid::storeConserved(materials::toConserved(solid::rotated(solid::sideState(*model, side), R)), U.data());
+  } else {
+    materials::FluidPrimitive w;
+    w.rho = *side.rho;
+    w.v = R * side.v;  // the tube frame's velocity in the grid (eq. 126)
+    w.p = side.p ? *side.p : m.fluid->pressure(*side.rho, *side.e);
+    w.Q = side.Q;
+    const materials::FluidConserved c = materials::toConserved(*m.fluid, w);
+    U = {c.rho, c.mom(0), c.mom(1), c.mom(2), c.rhoE, c.rhoQ};
+  }
+  return U;
+}
+
+/// One side of the [riemann] problem (or one [[coupled.phase]]) as a phase of the level,
+/// and its conserved state.
 template <int D>
 coupling::CoupledPhase<D> coupledPhase(const io::Deck& deck, const setup::RiemannSide& side, const BoxLayout<D>& layout,
                                        const std::array<std::array<BCKind, 2>, D>& kinds, std::vector<Real>& U,
@@ -48,26 +71,30 @@ coupling::CoupledPhase<D> coupledPhase(const io::Deck& deck, const setup::Rieman
   p.rigid = side.isRigid();
   if (side.isVacuum() || side.isRigid()) return p;
   const materials::MaterialDef m = coupledMaterial(deck, side.material);
+  U = sideConserved(m, side, R);
   if (m.solid) {
     auto model = std::dynamic_pointer_cast<const materials::ElasticPlasticSolid>(m.solid);
-    if (!model) throw InputError(fmt::format("material \"{}\" is not an elastic-plastic solid", m.name));
     auto phys = std::make_shared<const solid::SolidPhysics>(model, solid::SolidOptions{});
-    U.resize(solid::kNumCons);
-    solid::storeConserved(materials::toConserved(solid::rotated(solid::sideState(*model, side), R)), U.data());
     p.material = std::make_unique<coupling::PhysicsPhase<D, solid::SolidPhysics>>(layout, phys, kinds);
   } else {
     auto phys = std::make_shared<const fluid::FluidPhysics>(m.fluid, fluid::FluidOptions{});
-    materials::FluidPrimitive w;
-    w.rho = *side.rho;
-    w.v = R * side.v;  // the tube frame's velocity in the grid (eq. 126)
-    w.p = side.p ? *side.p : m.fluid->pressure(*side.rho, *side.e);
-    w.Q = side.Q;
-    const materials::FluidConserved c = materials::toConserved(*m.fluid, w);
-    U = {c.rho, c.mom(0), c.mom(1), c.mom(2), c.rhoE, c.rhoQ};
     p.material = std::make_unique<coupling::PhysicsPhase<D, fluid::FluidPhysics>>(layout, phys, kinds);
   }
   return p;
 }
+
+/// A region of a [[coupled.phase]] with its own state.
+struct PhaseRegion {
+  std::unique_ptr<setup::Shape> shape;
+  std::vector<Real> U;
+};
+
+/// How a phase is placed: its uniform state, where it is (null: the background), and its
+/// regions.
+struct PhasePlacement {
+  std::vector<Real> U;
+  std::vector<PhaseRegion> regions;
+};
 
 }  // namespace detail
 
@@ -79,8 +106,9 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   std::array<std::array<BCKind, 2>, D> kinds;
   for (int d = 0; d < D; ++d) kinds[d] = {bc.kind(d, 0), bc.kind(d, 1)};
   const BoxLayout<D> layout(domain, static_cast<int>(deck.getInt("grid.max_box_size")), mpi::size());
-  const setup::RiemannSetup r = setup::readRiemann(deck);
-  // The tube's frame: along x, or along coupled.normal (the sides' states rotated by R).
+  const bool byShapes = deck.count("coupled.phase") > 0;
+  // The tube's frame ([riemann]): along x, or along coupled.normal (the sides' states
+  // rotated by R).
   materials::Vec3 normal(1, 0, 0);
   if (deck.has("coupled.normal")) {
     const auto nv = deck.getReals("coupled.normal");
@@ -88,11 +116,38 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   }
   const bool oblique = deck.has("coupled.normal");
   const materials::Mat3 R = oblique ? solid::tubeRotation(normal) : materials::Mat3::Identity();
-  std::array<std::vector<Real>, 2> U0;
-  std::array<coupling::CoupledPhase<D>, 2> phases = {detail::coupledPhase<D>(deck, r.left, layout, kinds, U0[0], R),
-                                                     detail::coupledPhase<D>(deck, r.right, layout, kinds, U0[1], R)};
-  std::array<std::string, 2> names = {phases[0].name, phases[1].name};
-  if (names[0] == names[1]) names[1] += "_right";  // one material on both sides: two phases
+  std::vector<coupling::CoupledPhase<D>> phases;
+  std::vector<detail::PhasePlacement> place;
+  std::vector<std::string> names;
+  setup::RiemannSetup r;
+  if (byShapes) {
+    for (std::size_t q = 0; q < deck.count("coupled.phase"); ++q) {
+      const std::string path = fmt::format("coupled.phase[{}]", q);
+      const setup::RiemannSide side = setup::readSideState(deck, path, deck.getString(path + ".material"));
+      detail::PhasePlacement pl;
+      phases.push_back(detail::coupledPhase<D>(deck, side, layout, kinds, pl.U, R));
+      names.push_back(deck.has(path + ".name") ? deck.getString(path + ".name") : side.material);
+      for (std::size_t g = 0; g < deck.count(path + ".region"); ++g) {
+        const std::string rp = fmt::format("{}.region[{}]", path, g);
+        detail::PhaseRegion reg;
+        reg.shape = setup::makeShape(deck, rp + ".shape");
+        reg.U = detail::sideConserved(detail::coupledMaterial(deck, side.material),
+                                      setup::readSideState(deck, rp, side.material), R);
+        pl.regions.push_back(std::move(reg));
+      }
+      place.push_back(std::move(pl));
+    }
+  } else {
+    r = setup::readRiemann(deck);
+    for (const setup::RiemannSide* side : {&r.left, &r.right}) {
+      detail::PhasePlacement pl;
+      phases.push_back(detail::coupledPhase<D>(deck, *side, layout, kinds, pl.U, R));
+      names.push_back(phases.back().name);
+      place.push_back(std::move(pl));
+    }
+    if (names[0] == names[1]) names[1] += "_right";  // one material on both sides: two phases
+  }
+  const int NP = static_cast<int>(phases.size());
   coupling::CoupledOptions co;
   co.vof.floor = deck.getReal("coupled.vof_floor");
   co.vof.reconstruction = &interface::interfaceReconstruction(deck.getString("coupled.interface_reconstruction"));
@@ -104,47 +159,78 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   const interface::VofOptions& vo = co.vof;
   coupling::CoupledLevel<D> level(layout, std::move(phases), kinds, co);
 
-  // Step 2. Initial data: the plane n·x = x0, exact cut fractions (linear in x along x,
-  // the half-space's for a normal); each phase's state where it is, its absent state
-  // elsewhere.
+  // Step 2. Initial data. [riemann]: the plane n.x = x0, exact cut fractions (linear in x
+  // along x, the half-space's for a normal). [[coupled.phase]]: phase q > 0 in its shape
+  // minus the later phases' shapes (exact cell fractions), phase 0 the rest. Each phase's
+  // state where it is (its regions' states mixed in by their fractions of the cell), its
+  // absent state elsewhere.
   const setup::HalfSpace leftSide({normal(0), normal(1), normal(2)}, r.x0);
+  std::vector<std::unique_ptr<setup::Shape>> owned(NP);  // phase q's shape minus the later ones'
+  if (byShapes)
+    for (int q = 1; q < NP; ++q) {
+      std::vector<std::unique_ptr<setup::Shape>> parts;
+      for (int g = q; g < NP; ++g) parts.push_back(setup::makeShape(deck, fmt::format("coupled.phase[{}].shape", g)));
+      owned[q] = parts.size() == 1 ? std::move(parts[0])
+                                   : std::make_unique<setup::Csg>(setup::Csg::Op::Difference, std::move(parts));
+    }
+  std::vector<Real> a(NP);
   for (int l = 0; l < level.fractions().numLocal(); ++l) {
     const View L = level.fractions()[l].view();
     forEachCell(level.fractions().validBox(l), [&](int i, int j, int k) {
-      Real a;
-      if (oblique) {
-        const int idx[3] = {i, j, k};
-        setup::Point plo{0, 0, 0}, phi{0, 0, 0};
-        for (int d = 0; d < D; ++d) {
-          plo[d] = domain.faceCoord(d, idx[d]);
-          phi[d] = plo[d] + domain.dx(d);
-        }
-        a = leftSide.exactFraction(plo, phi, D);
-      } else {
-        const Real lo = domain.faceCoord(0, i);
-        a = std::clamp((r.x0 - lo) / domain.dx(0), 0.0, 1.0);
+      const int idx[3] = {i, j, k};
+      setup::Point plo{0, 0, 0}, phi{0, 0, 0};
+      for (int d = 0; d < D; ++d) {
+        plo[d] = domain.faceCoord(d, idx[d]);
+        phi[d] = plo[d] + domain.dx(d);
       }
-      if (a <= vo.floor) a = 0;  // eq. (27) on the initial data too: a plane on a face
-      if (a >= 1 - vo.floor) a = 1;  // gives 0 and 1, not their roundings
-      L(i, j, k, 0) = a;
-      L(i, j, k, 1) = 1 - a;
-      for (int ph = 0; ph < 2; ++ph) {
+      if (byShapes) {
+        Real rest = 1;
+        for (int q = NP - 1; q >= 1; --q) {
+          a[q] = std::clamp(owned[q]->exactFraction(plo, phi, D), 0.0, rest);
+          rest -= a[q];
+        }
+        a[0] = rest;
+      } else {
+        if (oblique) {
+          a[0] = leftSide.exactFraction(plo, phi, D);
+        } else {
+          const Real lo = domain.faceCoord(0, i);
+          a[0] = std::clamp((r.x0 - lo) / domain.dx(0), 0.0, 1.0);
+        }
+        a[1] = 1 - a[0];
+      }
+      // Eq. (27) on the initial data too: a plane on a face gives 0 and 1, not their
+      // roundings; the sum kept at 1.
+      Real sum = 0;
+      for (int q = 0; q < NP; ++q) {
+        if (a[q] <= vo.floor) a[q] = 0;
+        if (a[q] >= 1 - vo.floor) a[q] = 1;
+        sum += a[q];
+      }
+      for (int q = 0; q < NP; ++q) L(i, j, k, q) = NP == 2 ? (q == 0 ? a[0] : 1 - a[0]) : a[q] / sum;
+      for (int ph = 0; ph < NP; ++ph) {
         coupling::MaterialPhase<D>* m = level.material(ph);
         if (!m) continue;
-        std::vector<Real> absent(m->nComp());
+        std::vector<Real> absent(m->nComp()), u0 = place[ph].U;
         m->absentConserved(absent.data());
-        const bool here = ph == 0 ? a > 0 : a < 1;
+        for (const detail::PhaseRegion& reg : place[ph].regions) {
+          const Real f = reg.shape->exactFraction(plo, phi, D);
+          for (int c = 0; c < m->nComp(); ++c) u0[c] = (1 - f) * u0[c] + f * reg.U[c];
+        }
         const View u = m->U()[l].view();
-        for (int c = 0; c < m->nComp(); ++c) u(i, j, k, c) = here ? U0[ph][c] : absent[c];
+        for (int c = 0; c < m->nComp(); ++c) u(i, j, k, c) = L(i, j, k, ph) > 0 ? u0[c] : absent[c];
       }
     });
   }
 
   // Step 3. Plot fields: the fractions, the mixture's ρ, v, P, σ_xx (volume-weighted; v
   // mass-weighted), and each material phase's ρ, v_x, P.
-  std::vector<std::string> plotNames = {"fraction_" + names[0], "fraction_" + names[1], "density", "velocity_x",
-                                        "velocity_y", "velocity_z", "pressure", "sigma_xx"};
-  for (int ph = 0; ph < 2; ++ph)
+  std::vector<std::string> plotNames;
+  for (int ph = 0; ph < NP; ++ph) plotNames.push_back("fraction_" + names[ph]);
+  const int mix = NP;  // the first mixture column
+  for (const char* f : {"density", "velocity_x", "velocity_y", "velocity_z", "pressure", "sigma_xx"})
+    plotNames.push_back(f);
+  for (int ph = 0; ph < NP; ++ph)
     if (level.material(ph))
       for (const char* f : {"density", "velocity_x", "pressure"}) plotNames.push_back(names[ph] + "_" + f);
   LevelData<D> plot(layout, static_cast<int>(plotNames.size()), 0);
@@ -154,11 +240,10 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
       const ConstView L = level.fractions()[l].constView();
       plot[l].setVal(0);
       forEachCell(plot.validBox(l), [&](int i, int j, int k) {
-        P(i, j, k, 0) = L(i, j, k, 0);
-        P(i, j, k, 1) = L(i, j, k, 1);
+        for (int ph = 0; ph < NP; ++ph) P(i, j, k, ph) = L(i, j, k, ph);
       });
-      int col = 8;
-      for (int ph = 0; ph < 2; ++ph) {
+      int col = mix + 6;
+      for (int ph = 0; ph < NP; ++ph) {
         coupling::MaterialPhase<D>* m = level.material(ph);
         if (!m) continue;
         const ConstView u = m->U()[l].constView();
@@ -177,11 +262,11 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
               sxx = pressure = std::numeric_limits<Real>::quiet_NaN();
             }
           }
-          // The mixture (cell averages over both phases) and the phase's own fields.
-          P(i, j, k, 2) += a * rho;
-          for (int c = 0; c < 3; ++c) P(i, j, k, 3 + c) += a * rho * v(c);
-          P(i, j, k, 6) += a * pressure;
-          P(i, j, k, 7) += a * sxx;
+          // The mixture (cell averages over the phases) and the phase's own fields.
+          P(i, j, k, mix) += a * rho;
+          for (int c = 0; c < 3; ++c) P(i, j, k, mix + 1 + c) += a * rho * v(c);
+          P(i, j, k, mix + 4) += a * pressure;
+          P(i, j, k, mix + 5) += a * sxx;
           P(i, j, k, col) = a > 0 ? rho : 0;
           P(i, j, k, col + 1) = a > 0 ? v(0) : 0;
           P(i, j, k, col + 2) = a > 0 ? pressure : 0;
@@ -189,21 +274,25 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
         col += 3;
       }
       forEachCell(plot.validBox(l), [&](int i, int j, int k) {
-        const Real rho = P(i, j, k, 2);
-        for (int c = 0; c < 3; ++c) P(i, j, k, 3 + c) = rho > 0 ? P(i, j, k, 3 + c) / rho : 0;
+        const Real rho = P(i, j, k, mix);
+        for (int c = 0; c < 3; ++c) P(i, j, k, mix + 1 + c) = rho > 0 ? P(i, j, k, mix + 1 + c) / rho : 0;
       });
     }
   };
 
-  // Step 4. Outputs, the log, the totals of both phases (their names prefixed).
+  // Step 4. Outputs, the log, the totals of the phases (their names prefixed).
   RunSummary sum = startSummary(layout);
   OutputSchedule out(deck, opts.outDir);
   io::RunLog log(out.path("run.log"), opts.echoLog);
-  log.header(fmt::format("cesf coupled, dim {}, {} cells in {} boxes on {} ranks, phases {} | {} at x0 = {}", D,
-                         sum.cells, layout.size(), sum.ranks, names[0], names[1], r.x0));
-  std::array<std::vector<std::string>, 2> componentNames;  // each phase's conserved components
+  std::string phaseList;
+  for (int ph = 0; ph < NP; ++ph) phaseList += (ph ? " | " : "") + names[ph];
+  log.header(byShapes ? fmt::format("cesf coupled, dim {}, {} cells in {} boxes on {} ranks, phases {} (by shapes)", D,
+                                    sum.cells, layout.size(), sum.ranks, phaseList)
+                      : fmt::format("cesf coupled, dim {}, {} cells in {} boxes on {} ranks, phases {} at x0 = {}", D,
+                                    sum.cells, layout.size(), sum.ranks, phaseList, r.x0));
+  std::vector<std::vector<std::string>> componentNames(NP);  // each phase's conserved components
   std::vector<std::string> totalNames;
-  for (int ph = 0; ph < 2; ++ph) {
+  for (int ph = 0; ph < NP; ++ph) {
     if (!level.material(ph)) continue;
     for (const std::string& c : level.material(ph)->kind() == coupling::SideKind::Solid ? solid::conservedNames()
                                                                                         : fluid::conservedNames())
@@ -212,7 +301,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   }
   auto totals = [&] {
     std::vector<Real> t;
-    for (int ph = 0; ph < 2; ++ph)
+    for (int ph = 0; ph < NP; ++ph)
       for (Real x : level.totals(ph)) t.push_back(x);
     return t;
   };
@@ -222,8 +311,8 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   // max_c |total − (initial − boundary outflow − interface outflow)| / scale_c over ρ, ρv,
   // ρE (scale: |initial| + |outflow| + |interface|, with ρ's for the momentum), into
   // run.log and, with its largest value, summary.json.
-  std::array<std::vector<Real>, 2> initial;
-  for (int ph = 0; ph < 2; ++ph) initial[ph] = level.totals(ph);
+  std::vector<std::vector<Real>> initial(NP);
+  for (int ph = 0; ph < NP; ++ph) initial[ph] = level.totals(ph);
   std::vector<double> hResidual = {0.0};
   // The smallest nonzero fraction a phase had after any step (the cut cells the step
   // handled at the run's CFL number, §2: no step reduction for small cells).
@@ -233,7 +322,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
     for (int l = 0; l < level.fractions().numLocal(); ++l) {
       const ConstView L = level.fractions()[l].constView();
       forEachCell(level.fractions().validBox(l), [&](int i, int j, int k) {
-        for (int ph = 0; ph < 2; ++ph)
+        for (int ph = 0; ph < NP; ++ph)
           if (L(i, j, k, ph) > 0) m = std::min(m, L(i, j, k, ph));
       });
     }
@@ -241,7 +330,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   };
   auto residual = [&] {
     Real worst = 0;
-    for (int ph = 0; ph < 2; ++ph) {
+    for (int ph = 0; ph < NP; ++ph) {
       if (!level.material(ph)) continue;
       const std::vector<Real> now = level.totals(ph);
       const std::vector<Real>& o = level.boundaryOutflow(ph);
@@ -267,7 +356,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
           throw RunError(fmt::format("{} cells have an interface aperture A^B but no boundary flux F^B to estimate "
                                      "from (§6.2.2)",
                                      rep.unresolvedFB));
-        for (int ph = 0; ph < 2; ++ph)
+        for (int ph = 0; ph < NP; ++ph)
           for (std::size_t c = 0; c < rep.unplaced[ph].size(); ++c)
             if (rep.unplaced[ph][c] != 0)  // a level-wide sum: the same on every rank
               throw RunError(fmt::format("a mass deficit of {} found no neighbour of its phase to receive it: "
@@ -275,7 +364,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
                                          componentNames[ph][c]));
       },
       [&](long step, Real t) {
-        for (int ph = 0; ph < 2; ++ph)
+        for (int ph = 0; ph < NP; ++ph)
           if (level.material(ph))
             checkFinite(level.material(ph)->U(), componentNames[ph], step, t);
         const Real r = residual();
@@ -299,7 +388,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
         // The ledger: what each phase lost through the domain's ends and through its
         // interfaces, and the largest residual over the run.
         std::size_t idx = 0;
-        for (int ph = 0; ph < 2; ++ph) {
+        for (int ph = 0; ph < NP; ++ph) {
           if (!level.material(ph)) continue;
           const std::vector<Real>& o = level.boundaryOutflow(ph);
           const std::vector<Real>& x = level.interfaceOutflow(ph);

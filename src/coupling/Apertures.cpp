@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/Error.hpp"
@@ -134,9 +135,22 @@ void spaceTimeApertures(const Box<D>& cells, const ApertureInputs<D>& in, const 
       bool emptyL, emptyR;
       const Real aL = cellEstimate<D>(in, il, jl, kl, d, 1, h, emptyL);
       const Real aR = cellEstimate<D>(in, i, j, k, d, 0, h, emptyR);
+      const int f = d == 0 ? i : (d == 1 ? j : k);
+      if (!in.domain.empty() && !in.periodic[d] && (f == in.domain.lo(d) || f == in.domain.hi(d) + 1)) {
+        // A domain boundary face: the inside cell's fraction, the mean of tⁿ and tⁿ⁺¹.
+        const bool lowFace = f == in.domain.lo(d);
+        const int c[3] = {lowFace ? i : il, lowFace ? j : jl, lowFace ? k : kl};
+        A[d](i, j, k) = full * 0.5 * (in.frac0(c[0], c[1], c[2]) + in.frac1(c[0], c[1], c[2]));
+        return;
+      }
       A[d](i, j, k) = (emptyL || emptyR) ? 0 : full * 0.5 * (aL + aR);
     });
   }
+  interfaceAperture<D>(cells, A, AB, nTilde);
+}
+
+template <int D>
+void interfaceAperture(const Box<D>& cells, const std::array<View, D>& A, View AB, View nTilde) {
   // Eq. (47): ñ A^B = (A_{−d} − A_{+d})_d, |ñ| = 1.
   forEachCell(cells, [&](int i, int j, int k) {
     Real diff[3] = {0, 0, 0}, s = 0;
@@ -150,11 +164,37 @@ void spaceTimeApertures(const Box<D>& cells, const ApertureInputs<D>& in, const 
   });
 }
 
+template <int D>
+long renormalizeApertures(const Box<D>& cells, const std::vector<std::array<View, D>>& A, Real dt,
+                          const std::array<Real, D>& dx) {
+  long scaled = 0;
+  for (int d = 0; d < D; ++d) {
+    Real area = 1;
+    for (int e = 0; e < D; ++e)
+      if (e != d) area *= dx[e];
+    const Real full = dt * area;
+    forEachCell(surroundingNodes(cells, d), [&](int i, int j, int k) {
+      Real s = 0;
+      for (const auto& a : A) s += a[d](i, j, k);
+      // Above the face's Δt × area by more than the round-off of the N-term sum: the
+      // phases' planes overlap on the face (three phases meet nearby, §3.2–3.3).
+      if (!(s > full * (1 + 16 * std::numeric_limits<Real>::epsilon()))) return;
+      ++scaled;
+      const Real f = full / s;
+      for (const auto& a : A) a[d](i, j, k) *= f;
+    });
+  }
+  return scaled;
+}
+
 #define CESF_INSTANTIATE_APERTURES(D)                                                                       \
   template Real faceOpenFraction<D>(const RVec<D>&, Real, int, int, const RVec<D>&);                       \
   template Real cellFaceAperture<D>(const CellPlane<D>&, const CellPlane<D>&, int, int, const RVec<D>&);   \
   template CellPlane<D> translatedPlane<D>(const CellPlane<D>&, const std::array<Real, 3>&, Real, bool);   \
-  template void spaceTimeApertures<D>(const Box<D>&, const ApertureInputs<D>&, const std::array<View, D>&, View, View);
+  template void spaceTimeApertures<D>(const Box<D>&, const ApertureInputs<D>&, const std::array<View, D>&, View, View); \
+  template void interfaceAperture<D>(const Box<D>&, const std::array<View, D>&, View, View);                \
+  template long renormalizeApertures<D>(const Box<D>&, const std::vector<std::array<View, D>>&, Real,       \
+                                        const std::array<Real, D>&);
 CESF_INSTANTIATE_APERTURES(1)
 CESF_INSTANTIATE_APERTURES(2)
 CESF_INSTANTIATE_APERTURES(3)

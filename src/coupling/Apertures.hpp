@@ -25,6 +25,11 @@
 ///    along its normal with the tⁿ interface velocity (§3.3, last paragraph):
 ///    α ± Δt (n·v) (n not unit: n·v carries |n|);
 ///  - a cell without an interface at either time is full (Λ ≥ ½) or empty;
+///  - on a non-periodic domain boundary the inside cell's fraction, the mean of tⁿ and
+///    tⁿ⁺¹, times Δt × area: the ghost's fractions are a boundary condition's fill, not
+///    an interface, and averaging their planes' estimate in closed the face to a phase
+///    leaving through it (an interface crossing an outflow boundary: the gas trapped in
+///    the last column was crushed until its density went negative);
 ///  - the face's aperture is the mean of its two cells' estimates (eq. 42), except when
 ///    one of the two cells is empty of the phase at both times without an interface: the
 ///    face is then (part of) the phase's boundary for the whole step and the aperture is
@@ -35,6 +40,7 @@
 ///    closes the apertures, §6.2.2).
 
 #include <array>
+#include <vector>
 
 #include "core/Real.hpp"
 #include "grid/Box.hpp"
@@ -77,6 +83,12 @@ struct ApertureInputs {
   ConstView velocity0;
   Real dt = 0;
   std::array<Real, D> dx{};
+  /// The cells of the domain and its periodic directions: a face on a non-periodic
+  /// boundary takes its inside cell's fraction (a ghost cell beyond it holds filled
+  /// fractions whose planes describe no interface; averaging their estimate in would
+  /// close the face to a phase that is leaving through it). Empty: no boundary to respect.
+  Box<D> domain{};
+  std::array<bool, D> periodic{};
 };
 
 /// Eqs. (42)–(46) on the faces of `cells` (face c of direction d: the low face of cell c,
@@ -86,5 +98,21 @@ struct ApertureInputs {
 template <int D>
 void spaceTimeApertures(const Box<D>& cells, const ApertureInputs<D>& in, const std::array<View, D>& A, View AB,
                         View nTilde);
+
+/// Eq. (47) alone: A^B and ñ of `cells` from face apertures A[d] (time × area) on
+/// surroundingNodes(cells, d).
+template <int D>
+void interfaceAperture(const Box<D>& cells, const std::array<View, D>& A, View AB, View nTilde);
+
+/// The renormalization of §3.3 where more than two phases meet: on every face of
+/// `cells` where the phases' apertures A[a][d] (each phase's from its own planes) sum to
+/// more than Δt × area, they are scaled to sum to it, so that no face passes more of the
+/// phases than it has room for. Where they sum to less the shortfall is left closed: each
+/// phase's eq. (47) then gives it that much more interface aperture, which its F^B
+/// covers conservatively. With two phases the sum is Δt × area (or 0 on a stationary
+/// face) by construction and nothing changes. Returns the number of faces scaled.
+template <int D>
+long renormalizeApertures(const Box<D>& cells, const std::vector<std::array<View, D>>& A, Real dt,
+                          const std::array<Real, D>& dx);
 
 }  // namespace cesf::coupling

@@ -2,17 +2,23 @@
 
 #include <string>
 
+#include <fmt/format.h>
+
+#include <set>
+
 #include "interface/InterfaceReconstruction.hpp"
 #include "io/DeckSchema.hpp"
+#include "setup/RiemannDeck.hpp"
 
 namespace cesf::coupling {
 
 void registerCoupledKeys(io::Schema& s) {
   using io::KeySpec;
   using io::NumRange;
-  io::TableSpec& c = s.addSection("coupled", "Two phases on one grid (§2): the [riemann] problem's left material as "
-                                          "phase 0, its right one (or vacuum) as phase 1, coupled at their interface "
-                                          "(run.physics = \"coupled\").",
+  io::TableSpec& c = s.addSection("coupled", "Phases on one grid (§2), coupled at their interfaces (run.physics = "
+                                          "\"coupled\"): the [riemann] problem's left material as phase 0 and its "
+                                          "right one (or vacuum, or a rigid wall) as phase 1; or the phases of "
+                                          "[[coupled.phase]] (two to four), each in its shape.",
                                io::Presence::Optional);
   c.add(KeySpec::string("contact", "two solids: stick (eq. 132: all velocity and traction components continuous) "
                                    "or slip (eq. 131: no shear traction, separation under tension)")
@@ -46,14 +52,73 @@ void registerCoupledKeys(io::Schema& s) {
                                  "frame (v, g and Fp along n first) and rotated into the grid (eq. 126). Default: x")
             .optional()
             .withLength(io::Length::point()));
+  // [[coupled.phase]]: the phases by shapes (the first fills what the others leave).
+  auto region = io::TableSpec::make("A region of a phase with a state of its own (an ignition zone).");
+  region->add(KeySpec::table("shape", io::shapeSpec(), "where the state applies (within the phase)").required());
+  setup::addSideStateKeys(*region);
+  auto phase = io::TableSpec::make("One phase of the level: its material, its uniform state, where it is.");
+  phase->add(KeySpec::string("material", "a [[material]] name, or \"vacuum\"").required());
+  phase->add(KeySpec::string("name", "the phase's name in plotfiles and the ledger (default: the material's)")
+                 .optional()
+                 .check("identifier", io::checkIdentifier));
+  setup::addSideStateKeys(*phase);
+  phase->add(KeySpec::table("shape", io::shapeSpec(),
+                            "where the phase is: required but for the first phase, which fills the rest; a later "
+                            "phase's shape takes its cells from the earlier ones (exact cell fractions)")
+                 .optional());
+  phase->add(KeySpec::tables("region", region,
+                             "regions of the phase with their own state, applied in order (conserved variables "
+                             "mixed by the region's fraction of the cell)"));
+  c.add(KeySpec::tables("phase", phase,
+                        "the phases, instead of a [riemann] section: the first is the background, each later one "
+                        "occupies its shape"));
   io::addPhysicsSection(s, "coupled");
+  s.addRule({"coupled-phases", "[[coupled.phase]]: two to four phases, the first without a shape and every other "
+                               "with one, distinct names, states that suit their materials, and not with [riemann]",
+             [](io::RuleContext& ctx) {
+               const std::size_t n = ctx.count("coupled.phase");
+               if (n == 0) return;
+               if (ctx.node("riemann"))
+                 ctx.error("coupled.phase", "give the phases either by [riemann] or by [[coupled.phase]], not both");
+               if (n < 2 || n > 4)
+                 ctx.error("coupled.phase", fmt::format("[[coupled.phase]] has {} entries: allowed 2 to 4", n));
+               if (ctx.node("coupled.normal"))
+                 ctx.error("coupled.normal", "coupled.normal orients the [riemann] plane; [[coupled.phase]] "
+                                             "places its phases by shapes");
+               std::set<std::string> names;
+               bool material = false;
+               for (std::size_t i = 0; i < n; ++i) {
+                 const std::string p = fmt::format("coupled.phase[{}]", i);
+                 const auto mat = ctx.string(p + ".material");
+                 if (mat && *mat == "rigid")
+                   ctx.error(p + ".material", p + ".material = \"rigid\": a rigid wall is a phase of two-phase "
+                                              "[riemann] problems only");
+                 else
+                   setup::checkSideState(ctx, p, mat);
+                 material = material || (mat && *mat != "vacuum");
+                 const std::string name = ctx.string(p + ".name").value_or(mat.value_or(""));
+                 if (!names.insert(name).second)
+                   ctx.error(p, fmt::format("{}: a second phase named \"{}\" (give it a name = ...)", p, name));
+                 if (i == 0 && ctx.node(p + ".shape"))
+                   ctx.error(p + ".shape", "coupled.phase[0] is the background (it fills what the other phases "
+                                           "leave): it has no shape");
+                 if (i > 0 && !ctx.node(p + ".shape"))
+                   ctx.error(p, fmt::format("{} needs a shape (only the first phase fills the rest)", p));
+                 for (std::size_t r = 0; r < ctx.count(p + ".region"); ++r)
+                   if (mat && *mat != "vacuum") setup::checkSideState(ctx, fmt::format("{}.region[{}]", p, r), mat);
+                   else ctx.error(fmt::format("{}.region[{}]", p, r), fmt::format("{}: vacuum has no state to vary", p));
+               }
+               if (!material) ctx.error("coupled.phase", "[[coupled.phase]]: at least one phase must be a material");
+             }});
   s.addRule({"coupled-normal", "coupled.normal is not zero and lies in the grid's directions",
              [](io::RuleContext& ctx) { io::checkVectorInGrid(ctx, "coupled.normal"); }});
-  s.addRule({"coupled-riemann", "run.physics = \"coupled\" needs a [riemann] section (its two sides are the phases)",
+  s.addRule({"coupled-riemann", "run.physics = \"coupled\" needs a [riemann] section (its two sides are the "
+                                "phases) or [[coupled.phase]]",
              [](io::RuleContext& ctx) {
-               if (ctx.string("run.physics").value_or("") == "coupled" && !ctx.node("riemann"))
-                 ctx.error("run.physics", "run.physics = \"coupled\" needs a [riemann] section: its left and right "
-                                          "materials are the two phases");
+               if (ctx.string("run.physics").value_or("") == "coupled" && !ctx.node("riemann") &&
+                   ctx.count("coupled.phase") == 0)
+                 ctx.error("run.physics", "run.physics = \"coupled\" needs its phases: a [riemann] section (its "
+                                          "left and right materials) or [[coupled.phase]] entries");
              }});
 }
 

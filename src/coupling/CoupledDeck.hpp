@@ -1,9 +1,11 @@
 #pragma once
 /// \file CoupledDeck.hpp
-/// \brief The deck's `[coupled]` section: two phases on one grid (run.physics =
-/// "coupled"), posed by the `[riemann]` section: its left material is phase 0, its right
-/// one phase 1 (a material, "vacuum", or "rigid": a wall at rest), the interface the
-/// plane x = x0.
+/// \brief The deck's `[coupled]` section: phases on one grid (run.physics = "coupled"),
+/// posed by the `[riemann]` section — its left material is phase 0, its right one phase 1
+/// (a material, "vacuum", or "rigid": a wall at rest), the interface the plane x = x0 —
+/// or by two to four `[[coupled.phase]]` entries: a material or "vacuum" with a state,
+/// the first filling what the others leave, each later one its `shape`, with
+/// `[[coupled.phase.region]]`s of their own state.
 ///
 /// \code
 ///   [coupled]

@@ -1,8 +1,9 @@
 #pragma once
 /// \file CoupledLevel.hpp
-/// \brief One level of a coupled problem (§2): two phases on one layout — each a fluid, a
-/// solid or vacuum — with their volume fractions, and the coupled step that joins the
-/// pieces of src/coupling/ in the order of §2 and design.md's "one time step".
+/// \brief One level of a coupled problem (§2): N phases on one layout (2 ≤ N ≤ 4) — each a
+/// fluid, a solid, vacuum, or (with N = 2) a rigid wall — with their volume fractions, and
+/// the coupled step that joins the pieces of src/coupling/ in the order of §2 and
+/// design.md's "one time step".
 ///
 /// References: G. H. Miller, P. Colella, J. Comput. Phys. 183 (2002) 26-82, §2 (steps
 /// 1–4), §3, §4.1, §5.3, §6.2.
@@ -10,9 +11,10 @@
 /// The step (`advance`), per box where not said otherwise:
 ///  1. ghosts of every phase's U and of the fractions;
 ///  2. the classes of each material phase and its extended states (§4.1), their ghosts;
-///  3. the tⁿ planes (ELVIRA) and, in every two-phase cell, the interface Riemann problem
+///  3. the tⁿ planes (ELVIRA) and, in every mixed cell, the interface Riemann problem
 ///     along the plane's normal (§5.3): the interface velocity (eq. 153) and each
-///     material side's F^B (eq. 151), with the normal out of its phase. Also in the
+///     material side's F^B (eq. 151), with the normal out of its phase (where three
+///     phases meet, see "More than two phases" below). Also in the
 ///     one-phase cells whose face is the interface (a face neighbour holds only the other
 ///     phase: an interface resting on a face, as at the start of the paper's problems),
 ///     with the face normal and the other phase's extended state; without it such a
@@ -25,8 +27,9 @@
 ///  4. the interface velocity field (eqs. 152–153 in the interface cells and their
 ///     neighbourhood, InterfaceVelocityRule; extended into vacuum), averaged to the faces
 ///     (eq. 28); the fractions advanced (eqs. 24–27) and the tⁿ⁺¹ planes;
-///  5. each phase's space–time apertures and A^B (eqs. 42–47), F^B estimated where A^B ≠ 0
-///     but no interface was solved (§6.2.2);
+///  5. each phase's space–time apertures (eqs. 42–46; renormalized where more than two
+///     phases meet, §3.3) and A^B (eq. 47), F^B estimated where A^B ≠ 0 but no interface
+///     was solved (§6.2.2);
 ///  6. each material phase's face fluxes by its own CTU solver on its present and
 ///     extended cells, first order next to extended data (§4.2);
 ///  7. the cut-cell update, the redistribution (eqs. 11–17) and the phase's sources:
@@ -37,9 +40,20 @@
 /// The step of §5.4: the largest rate of each material phase over the cells it occupies
 /// (no allowance for fractional occupancy), and the VOF's stable step near interfaces.
 ///
-/// Scope of this stage: two phases (three-phase cells come with the multi-dimensional
-/// coupling); the Riemann problems use the cells' tⁿ states advanced by half a step of
-/// their sources, as the paper does (§5.3.3, end), where the phase's tracing does too.
+/// More than two phases (§3.2–3.3: "ad hoc" where three meet, a set of codimension 2).
+/// With N = 2 only phase 0 is reconstructed (phase 1's planes are its planes negated) and
+/// the fractions sum to 1 by construction. With N > 2 every phase has its own planes and
+/// its fractions advance separately, eq. (26) restoring Σ Λ = 1 with each phase's modulus
+/// M (eqs. 154–156; vacuum 0). Each mixed cell holds one interface problem per pair of
+/// phases it needs: the pair of its two largest fractions (the cell's interface velocity
+/// and normal, step 4), and for every other phase present a problem against the largest
+/// one; a pair's normal is out of its lower-numbered phase, the difference of the two
+/// phases' unit plane normals. A cell full of one phase whose face neighbours lack it
+/// takes the phase that fills those neighbours most. The phases' apertures, each from its
+/// own planes, are scaled down on the faces where they sum to more than the face
+/// (Apertures.hpp, renormalizeApertures). The Riemann problems use the cells' tⁿ states
+/// advanced by half a step of their sources, as the paper does (§5.3.3, end), where the
+/// phase's tracing does too.
 
 #include <array>
 #include <memory>
@@ -129,8 +143,8 @@ class MaterialPhase {
   virtual int reach() const = 0;
 };
 
-/// One of the two phases of a coupled level: a material (fluid or solid), vacuum, or a
-/// rigid wall at rest (v_n = 0; the fractions then stay as they are).
+/// One phase of a coupled level: a material (fluid or solid), vacuum, or a rigid wall at
+/// rest (v_n = 0; the fractions then stay as they are; two phases only).
 template <int D>
 struct CoupledPhase {
   std::string name;
@@ -143,7 +157,8 @@ struct CoupledStepReport {
   long interfaceCells = 0;     ///< two-phase cells with a Riemann problem
   long separatedCells = 0;     ///< of those, sides that came apart
   long unresolvedFB = 0;       ///< cells with A^B ≠ 0 and no F^B to estimate from
-  std::array<std::vector<Real>, 2> unplaced;  ///< per phase, deficits with no receiver (level-wide sums)
+  std::vector<std::vector<Real>> unplaced;  ///< per phase, deficits with no receiver (level-wide sums)
+  long renormalizedFaces = 0;  ///< faces whose apertures were scaled (more than two phases)
   interface::VofStepStats vof;
 };
 
@@ -172,16 +187,21 @@ struct CoupledOptions {
   Real curlDiffusion = 0.1;
 };
 
-/// Two phases on one layout and their coupled step (see the file comment).
+/// N phases on one layout and their coupled step (see the file comment).
 template <int D>
 class CoupledLevel {
  public:
-  /// `phases` (two, at least one material) on `layout`; `kinds` the physical boundary
-  /// kinds (for the fractions and the velocity fields).
-  CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhase<D>, 2> phases,
+  /// The most phases a level holds.
+  static constexpr int kMaxPhases = 4;
+  /// `phases` (2 to kMaxPhases, at least one material; a rigid wall only with N = 2) on
+  /// `layout`; `kinds` the physical boundary kinds (for the fractions and the velocity
+  /// fields).
+  CoupledLevel(const BoxLayout<D>& layout, std::vector<CoupledPhase<D>> phases,
                const std::array<std::array<BCKind, 2>, D>& kinds, CoupledOptions options = {});
 
-  /// Λ of the two phases (components 0, 1).
+  /// The number of phases N.
+  int numPhases() const { return static_cast<int>(phases_.size()); }
+  /// Λ of the phases (component a for phase a).
   LevelData<D>& fractions() { return frac_; }
   const LevelData<D>& fractions() const { return frac_; }
   /// Phase a's material (null for vacuum).
@@ -208,18 +228,19 @@ class CoupledLevel {
   void solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes, Real dt);
 
   const BoxLayout<D>& layout_;
-  std::array<CoupledPhase<D>, 2> phases_;
+  std::vector<CoupledPhase<D>> phases_;
   PhysBC<D> scalarBC_, vectorBC_, oneBC_;
   interface::VofAdvection<D> vof_;
   CoupledOptions options_;
   LevelData<D> frac_;
-  std::array<LevelData<D>, 2> cls_;      ///< extension classes per phase
+  std::vector<LevelData<D>> cls_;       ///< extension classes per phase
   LevelData<D> vInterface_;              ///< eq. 153 where solved (3 components)
-  LevelData<D> normal_;                  ///< the interface normal (out of phase 0) where solved
+  LevelData<D> normal_;                  ///< the cell's interface normal (sign: of its first pair) where solved
   LevelData<D> hasStar_;                 ///< 1 where an interface problem was solved
   LevelData<D> spreads_;                 ///< 1 where its velocity also fills the face neighbours
-  std::array<LevelData<D>, 2> fB_;       ///< F^B per material phase where solved
-  std::array<std::vector<Real>, 2> outflow_, exchange_;
+  std::vector<LevelData<D>> fB_;         ///< F^B per material phase where solved
+  std::vector<LevelData<D>> hasFB_;      ///< 1 where phase a's F^B was solved
+  std::vector<std::vector<Real>> outflow_, exchange_;
   long separated_ = 0, interfaces_ = 0;
 };
 

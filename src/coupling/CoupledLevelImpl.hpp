@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "advection/CellToFace.hpp"
 #include "core/Error.hpp"
 #include "coupling/Apertures.hpp"
@@ -68,25 +70,41 @@ inline std::vector<Parity> velocityParities() { return {Parity::vector(0), Parit
 }  // namespace detail
 
 template <int D>
-CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhase<D>, 2> phases,
+CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::vector<CoupledPhase<D>> phases,
                               const std::array<std::array<BCKind, 2>, D>& kinds, CoupledOptions options)
     : layout_(layout),
       phases_(std::move(phases)),
-      scalarBC_(kinds, std::vector<Parity>(2, Parity::scalar())),
+      scalarBC_(kinds, std::vector<Parity>(phases_.size(), Parity::scalar())),
       vectorBC_(kinds, detail::velocityParities()),
       oneBC_(kinds, std::vector<Parity>(1, Parity::scalar())),
       vof_(scalarBC_, options.vof),
       options_(options) {
-  if (!phases_[0].material && !phases_[1].material)
-    throw InputError("coupled level: at least one of the two phases must be a material, not vacuum");
+  const int N = numPhases();
+  if (N < 2 || N > kMaxPhases)
+    throw InputError(fmt::format("coupled level: {} phases given; a level holds 2 to {}", N, kMaxPhases));
+  bool anyMaterial = false, anyRigid = false;
+  for (const auto& p : phases_) {
+    anyMaterial = anyMaterial || p.material != nullptr;
+    anyRigid = anyRigid || p.rigid;
+  }
+  if (!anyMaterial) throw InputError("coupled level: at least one phase must be a material, not vacuum");
+  if (anyRigid && N > 2)
+    throw InputError("coupled level: a rigid wall is a phase of two-phase levels only (its fractions stay while "
+                     "the others' would move)");
   int clsGhost = 2;
   for (const auto& p : phases_)
     if (p.material) clsGhost = std::max(clsGhost, p.material->ghost() + p.material->reach());
-  frac_ = LevelData<D>(layout, 2, std::max(2, interface::VofAdvection<D>::ghostWidth()));
-  for (int a = 0; a < 2; ++a) {
+  frac_ = LevelData<D>(layout, N, std::max(2, interface::VofAdvection<D>::ghostWidth()));
+  cls_.resize(N);
+  fB_.resize(N);
+  hasFB_.resize(N);
+  outflow_.resize(N);
+  exchange_.resize(N);
+  for (int a = 0; a < N; ++a) {
     cls_[a] = LevelData<D>(layout, 1, clsGhost);
     if (phases_[a].material) {
       fB_[a] = LevelData<D>(layout, phases_[a].material->nComp(), 2);
+      hasFB_[a] = LevelData<D>(layout, 1, 2);
       outflow_[a].assign(phases_[a].material->nComp(), 0.0);
       exchange_[a].assign(phases_[a].material->nComp(), 0.0);
     }
@@ -101,7 +119,7 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::array<CoupledPhas
 
 template <int D>
 void CoupledLevel<D>::extendPhases() {
-  for (int a = 0; a < 2; ++a) {
+  for (int a = 0; a < numPhases(); ++a) {
     MaterialPhase<D>* m = phases_[a].material.get();
     cls_[a].setVal(kAbsent);
     if (!m) continue;
@@ -121,74 +139,139 @@ void CoupledLevel<D>::extendPhases() {
 
 template <int D>
 void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes, Real dt) {
+  const int N = numPhases();
   vInterface_.setVal(0);
   normal_.setVal(0);
   hasStar_.setVal(0);
   spreads_.setVal(0);
-  for (int a = 0; a < 2; ++a)
-    if (phases_[a].material) fB_[a].setVal(0);
+  for (int a = 0; a < N; ++a)
+    if (phases_[a].material) {
+      fB_[a].setVal(0);
+      hasFB_[a].setVal(0);
+    }
   long count = 0, sep = 0;
   // Full and empty as eq. (27) counts them (within ε of 1 and 0), so that fractions a
   // rounding away from 0 or 1 (an initial plane on a face) still see the face.
   const Real eps = std::max(vof_.options().floor, Real(64) * std::numeric_limits<Real>::epsilon());
   auto full = [&](Real x) { return x >= 1 - eps; };
   auto empty = [&](Real x) { return x <= eps; };
+  /// An interface problem of a cell: phases a < b, the normal out of a.
+  struct Pair {
+    int a = 0, b = 0;
+    materials::Vec3 n = materials::Vec3::Zero();
+  };
   hydro::collectively([&] {
   for (int l = 0; l < frac_.numLocal(); ++l) {
-    const ConstView L = frac_[l].constView(), P = planes[l].planes[0].constView();
+    const ConstView L = frac_[l].constView();
+    std::array<ConstView, kMaxPhases> P;
+    for (std::size_t q = 0; q < planes[l].planes.size(); ++q) P[q] = planes[l].planes[q].constView();
     const View vi = vInterface_[l].view(), hs = hasStar_[l].view(), nv = normal_[l].view(), sp = spreads_[l].view();
-    forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
-      const Real l0 = L(i, j, k, 0);
-      // Step 1. The normal out of phase 0 and the frame of eq. (125): in a two-phase
-      // cell the tⁿ plane's; in a one-phase cell whose face is the interface (a face
-      // neighbour holds only the other phase), the sum of the outward face normals toward
-      // phase 1 — the cell's own and the other phase's extended state meet there.
+    // The outward plane normal of phase a (N = 2: phase 0's planes, negated for phase 1).
+    auto planeNormal = [&](int a, int i, int j, int k) {
       materials::Vec3 n = materials::Vec3::Zero();
-      const bool oneSided = full(l0) || empty(l0);
-      if (!oneSided) {
-        for (int d = 0; d < D; ++d) n(d) = P(i, j, k, d);
-      } else {
+      const int q = N == 2 ? 0 : a;
+      const Real sg = N == 2 && a == 1 ? -1 : 1;
+      for (int d = 0; d < D; ++d) n(d) = sg * P[q](i, j, k, d);
+      return n;
+    };
+    forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
+      // Step 1. The cell's pairs of phases and their normals (out of the first of each):
+      // in a mixed cell from the tⁿ planes; in a cell full of phase c whose face is the
+      // interface (a face neighbour lacks c), the sum of the outward face normals toward
+      // the neighbours without c — the cell's own and the other phase's extended state
+      // meet there.
+      std::array<Pair, kMaxPhases> pairs;
+      int np = 0;
+      std::array<int, kMaxPhases> pairOf;  // the pair whose problem gives phase a its F^B
+      pairOf.fill(-1);
+      int c = -1;
+      for (int a = 0; a < N && c < 0; ++a)
+        if (full(L(i, j, k, a))) c = a;
+      if (c >= 0) {
+        materials::Vec3 n = materials::Vec3::Zero();
+        std::array<Real, kMaxPhases> w{};
         for (int d = 0; d < D; ++d)
           for (int s = -1; s <= 1; s += 2) {
-            const Real ln = L(i + s * (d == 0), j + s * (d == 1), k + s * (d == 2), 0);
-            if (full(l0) && empty(ln)) n(d) += s;  // phase 1 beyond this face
-            if (empty(l0) && full(ln)) n(d) -= s;  // phase 0 beyond it: n points back here
+            const int in = i + s * (d == 0), jn = j + s * (d == 1), kn = k + s * (d == 2);
+            if (!empty(L(in, jn, kn, c))) continue;
+            n(d) += s;
+            for (int b = 0; b < N; ++b)
+              if (b != c) w[b] += L(in, jn, kn, b);
           }
+        if (!(n.norm() > 0)) return;  // no interface here
+        int o = -1;
+        for (int b = 0; b < N; ++b)
+          if (b != c && (o < 0 || w[b] > w[o])) o = b;
+        pairs[np++] = Pair{std::min(c, o), std::max(c, o), c < o ? n : materials::Vec3(-n)};
+        pairOf[c] = pairOf[o] = 0;
+      } else {
+        // The present phases, largest fraction first (ties by number).
+        std::array<int, kMaxPhases> order{};
+        int no = 0;
+        for (int a = 0; a < N; ++a)
+          if (!empty(L(i, j, k, a))) order[no++] = a;
+        if (no < 2) return;
+        std::stable_sort(order.begin(), order.begin() + no,
+                         [&](int x, int y) { return L(i, j, k, x) > L(i, j, k, y); });
+        auto addPair = [&](int x, int y) {
+          const int a = std::min(x, y), b = std::max(x, y);
+          for (int q = 0; q < np; ++q)
+            if (pairs[q].a == a && pairs[q].b == b) return q;
+          materials::Vec3 n = planeNormal(a, i, j, k);
+          if (N > 2) {  // the mean of a's outward and b's inward unit normals
+            materials::Vec3 nb = planeNormal(b, i, j, k);
+            if (n.norm() > 0) n.normalize();
+            if (nb.norm() > 0) nb.normalize();
+            n -= nb;
+          }
+          if (!(n.norm() > 0)) return -1;  // no plane (§6.2.2's estimate)
+          pairs[np] = Pair{a, b, n};
+          return np++;
+        };
+        if (addPair(order[0], order[1]) != 0) return;
+        for (int q = 0; q < no; ++q) pairOf[order[q]] = addPair(order[q], q == 0 ? order[1] : order[0]);
       }
-      if (!(n.norm() > 0)) return;  // no interface here (or no plane: §6.2.2's estimate)
-      n.normalize();
-      const Mat3 R = interfaceRotation(n);
-      // Step 2. The two sides in the frame, the interface problem (§5.3).
-      auto sideOf = [&](int a) {
-        const MaterialPhase<D>* m = phases_[a].material.get();
-        return m ? m->side(l, i, j, k, R, n, dt) : (phases_[a].rigid ? rigidSide(0) : vacuumSide());
-      };
-      const std::array<InterfaceSide, 2> side = {sideOf(0), sideOf(1)};
-      const InterfaceStar st = solveInterface(side[0], side[1], options_.contact);
-      ++count;
-      // Step 3. The interface velocity (eq. 153; separated sides: their mass-weighted mean).
-      sep += st.separated;
-      const materials::Vec3 vg = fromFrame(R, st.separated ? massWeightedVelocity(st) : interfaceVelocity(st));
-      for (int c = 0; c < 3; ++c) {
-        vi(i, j, k, c) = vg(c);
-        nv(i, j, k, c) = n(c);
-      }
-      hs(i, j, k) = 1;
-      // The neighbourhood rule where the star state has matter on each material side and
-      // the sides hold together (InterfaceVelocityRule).
-      const bool dense = (!phases_[0].material || st.rhoL > 0) && (!phases_[1].material || st.rhoR > 0);
-      sp(i, j, k) = options_.interfaceVelocity == InterfaceVelocityRule::Neighbourhood && dense && !st.separated;
-      // Step 4. Each material side's F^B (eq. 151) with the normal out of its phase.
-      const materials::Vec3 t = tractionFromFrame(R, st.t);
-      for (int a = 0; a < 2; ++a) {
-        const MaterialPhase<D>* m = phases_[a].material.get();
-        if (!m) continue;
-        const Real sg = a == 0 ? 1 : -1;
-        Real F[64];
-        m->boundaryFlux(l, i, j, k, side[a], R, sg * n, sg * t, fromFrame(R, a == 0 ? st.vL : st.vR),
-                        a == 0 ? st.cL : st.cR, F);
-        const View fb = fB_[a][l].view();
-        for (int c = 0; c < m->nComp(); ++c) fb(i, j, k, c) = F[c];
+      for (int q = 0; q < np; ++q) {
+        const Pair& pr = pairs[q];
+        const materials::Vec3 n = pr.n.normalized();
+        const Mat3 R = interfaceRotation(n);
+        // Step 2. The two sides in the frame, the interface problem (§5.3).
+        auto sideOf = [&](int a) {
+          const MaterialPhase<D>* m = phases_[a].material.get();
+          return m ? m->side(l, i, j, k, R, n, dt) : (phases_[a].rigid ? rigidSide(0) : vacuumSide());
+        };
+        const std::array<InterfaceSide, 2> side = {sideOf(pr.a), sideOf(pr.b)};
+        const InterfaceStar st = solveInterface(side[0], side[1], options_.contact);
+        if (q == 0) {
+          // Step 3. The cell's interface velocity (eq. 153; separated sides: their
+          // mass-weighted mean) from its first pair.
+          ++count;
+          sep += st.separated;
+          const materials::Vec3 vg = fromFrame(R, st.separated ? massWeightedVelocity(st) : interfaceVelocity(st));
+          for (int e = 0; e < 3; ++e) {
+            vi(i, j, k, e) = vg(e);
+            nv(i, j, k, e) = n(e);
+          }
+          hs(i, j, k) = 1;
+          // The neighbourhood rule where the star state has matter on each material side
+          // and the sides hold together (InterfaceVelocityRule).
+          const bool dense = (!phases_[pr.a].material || st.rhoL > 0) && (!phases_[pr.b].material || st.rhoR > 0);
+          sp(i, j, k) = options_.interfaceVelocity == InterfaceVelocityRule::Neighbourhood && dense && !st.separated;
+        }
+        // Step 4. Each material side's F^B (eq. 151) with the normal out of its phase.
+        const materials::Vec3 t = tractionFromFrame(R, st.t);
+        for (int e = 0; e < 2; ++e) {
+          const int a = e == 0 ? pr.a : pr.b;
+          const MaterialPhase<D>* m = phases_[a].material.get();
+          if (!m || pairOf[a] != q) continue;
+          const Real sg = e == 0 ? 1 : -1;
+          Real F[64];
+          m->boundaryFlux(l, i, j, k, side[e], R, sg * n, sg * t, fromFrame(R, e == 0 ? st.vL : st.vR),
+                          e == 0 ? st.cL : st.cR, F);
+          const View fb = fB_[a][l].view();
+          for (int cc = 0; cc < m->nComp(); ++cc) fb(i, j, k, cc) = F[cc];
+          hasFB_[a][l].view()(i, j, k) = 1;
+        }
       }
     });
   }
@@ -203,13 +286,19 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   oneBC_.fill(hasStar_);
   spreads_.exchange();
   oneBC_.fill(spreads_);
-  for (int a = 0; a < 2; ++a)
-    if (phases_[a].material) fB_[a].exchange();
+  for (int a = 0; a < N; ++a)
+    if (phases_[a].material) {
+      // Neighbours' F^B for the estimate of §6.2.2; none beyond the physical boundaries
+      // (hasFB stays 0 in those ghosts: an F^B there would be a mirror image's, and F^B's
+      // ghosts are not filled by the boundary conditions).
+      fB_[a].exchange();
+      hasFB_[a].exchange();
+    }
 }
 
 template <int D>
 void CoupledLevel<D>::correctExtendedVelocities() {
-  for (int a = 0; a < 2; ++a) {
+  for (int a = 0; a < numPhases(); ++a) {
     MaterialPhase<D>* m = phases_[a].material.get();
     if (!m) continue;
     hydro::collectively([&] {
@@ -243,7 +332,7 @@ Real CoupledLevel<D>::stableDt(Real cfl) {
   frac_.exchange();
   Real rate = 0;
   hydro::collectively([&] {
-    for (int a = 0; a < 2; ++a) {
+    for (int a = 0; a < numPhases(); ++a) {
       const MaterialPhase<D>* m = phases_[a].material.get();
       if (!m) continue;
       for (int l = 0; l < frac_.numLocal(); ++l) {
@@ -264,6 +353,8 @@ Real CoupledLevel<D>::stableDt(Real cfl) {
 template <int D>
 CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   CoupledStepReport rep;
+  const int N = numPhases();
+  rep.unplaced.resize(N);
   const std::array<Real, D>& dx = layout_.domain().dx();
   // Step 1. Ghosts of the phases and of the fractions.
   for (auto& p : phases_)
@@ -287,7 +378,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     forEachCell(g2, [&](int i, int j, int k) {
       Real w = 0;
       materials::Vec3 v = materials::Vec3::Zero();
-      for (int a = 0; a < 2; ++a) {
+      for (int a = 0; a < N; ++a) {
         const MaterialPhase<D>* m = phases_[a].material.get();
         if (!m || !(L(i, j, k, a) > 0)) continue;
         w += L(i, j, k, a);
@@ -307,16 +398,84 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     fv[l].define(grow(frac_.validBox(l), 1));
     advection::averageToFaces<D>(vField[l], 0, fv[l]);
   }
-  LevelData<D> frac0(layout_, 2, frac_.ghost());
-  for (int l = 0; l < frac_.numLocal(); ++l) frac0[l].copy(frac_[l], frac_[l].box(), 0, 0, 2);
+  LevelData<D> frac0(layout_, N, frac_.ghost());
+  for (int l = 0; l < frac_.numLocal(); ++l) frac0[l].copy(frac_[l], frac_[l].box(), 0, 0, N);
+  // With more than two phases eq. (26) needs each phase's modulus M (eqs. 154–156) where
+  // it is present or extended at tⁿ (elsewhere its Λ̃ is at most a sliver; 1 stands in):
+  // vacuum 0.
+  LevelData<D> moduli;
+  if (N > 2) {
+    moduli = LevelData<D>(layout_, N, 0);
+    hydro::collectively([&] {
+      for (int l = 0; l < frac_.numLocal(); ++l) {
+        const View M = moduli[l].view();
+        forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
+          for (int a = 0; a < N; ++a) {
+            const MaterialPhase<D>* m = phases_[a].material.get();
+            M(i, j, k, a) = !m ? Real(0) : (int(cls_[a][l].constView()(i, j, k)) != kAbsent ? m->modulus(l, i, j, k) : Real(1));
+          }
+        });
+      }
+    });
+  }
   // A rigid wall at rest does not move: the fractions stay (the interface velocity at
   // its faces is 0 by eq. 153, but eq. 28 would average in the fluid's).
   const bool wall = phases_[0].rigid || phases_[1].rigid;
-  if (!wall) rep.vof = vof_.advance(frac_, dt, fv, planes0);  // the tⁿ planes of Step 3
+  if (!wall) rep.vof = vof_.advance(frac_, dt, fv, planes0, N > 2 ? &moduli : nullptr);  // the tⁿ planes of Step 3
   const auto planes1 = vof_.planesOfLevel(frac_, 1);  // (fills the fractions' ghosts)
 
-  // Steps 5–7 for each material phase.
-  for (int a = 0; a < 2; ++a) {
+  // Step 5a. Every phase's space–time apertures (eqs. 42–46) on every local box from its
+  // own planes (N = 2: phase 1's are phase 0's negated); with more than two phases those
+  // of all phases, vacuum's too, renormalized face by face (§3.3); then A^B (eq. 47).
+  struct BoxApertures {
+    std::array<FArray<D>, D> A;
+    FArray<D> AB, nT;
+    std::array<View, D> views() {
+      std::array<View, D> v;
+      for (int d = 0; d < D; ++d) v[d] = A[d].view();
+      return v;
+    }
+  };
+  std::vector<std::vector<BoxApertures>> aps(N);
+  for (int a = 0; a < N; ++a) {
+    if (!phases_[a].material && N == 2) continue;
+    aps[a].resize(static_cast<std::size_t>(frac_.numLocal()));
+    for (int l = 0; l < frac_.numLocal(); ++l) {
+      const Box<D>& vb = frac_.validBox(l);
+      FArray<D> neg0, neg1;
+      if (N == 2 && a == 1) {
+        neg0 = detail::negatedPlanes(planes0[l].planes[0]);
+        neg1 = detail::negatedPlanes(planes1[l].planes[0]);
+      }
+      const int q = N == 2 ? 0 : a;
+      ApertureInputs<D> ai;
+      ai.planes0 = N == 2 && a == 1 ? neg0.view() : planes0[l].planes[q].view();
+      ai.planes1 = N == 2 && a == 1 ? neg1.view() : planes1[l].planes[q].view();
+      ai.frac0 = componentView(frac0[l].constView(), a);
+      ai.frac1 = componentView(frac_[l].constView(), a);
+      ai.velocity0 = vField[l].constView();
+      ai.dt = dt;
+      ai.dx = dx;
+      ai.domain = layout_.domain().box();
+      for (int d = 0; d < D; ++d) ai.periodic[d] = layout_.domain().isPeriodic(d);
+      BoxApertures& b = aps[a][l];
+      for (int d = 0; d < D; ++d) b.A[d].define(surroundingNodes(vb, d), 1);
+      b.AB.define(vb, 1, 0.0);
+      b.nT.define(vb, 3, 0.0);
+      spaceTimeApertures<D>(vb, ai, b.views(), b.AB.view(), b.nT.view());
+    }
+  }
+  if (N > 2)
+    for (int l = 0; l < frac_.numLocal(); ++l) {
+      std::vector<std::array<View, D>> all;
+      for (int a = 0; a < N; ++a) all.push_back(aps[a][l].views());
+      rep.renormalizedFaces += renormalizeApertures<D>(frac_.validBox(l), all, dt, dx);
+      for (int a = 0; a < N; ++a)
+        if (phases_[a].material) interfaceAperture<D>(frac_.validBox(l), aps[a][l].views(), aps[a][l].AB.view(), aps[a][l].nT.view());
+    }
+
+  // Steps 5b–7 for each material phase.
+  for (int a = 0; a < N; ++a) {
     MaterialPhase<D>* m = phases_[a].material.get();
     if (!m) continue;
     const int nc = m->nComp();
@@ -343,30 +502,11 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         U0[l] = detail::copyOf(U[l]);
         continue;
       }
-      // Step 5. The apertures (eqs. 42–47) from this phase's planes, and F^B (§6.2.2).
-      // Phase 0's planes as ELVIRA gave them, phase 1's the same planes seen from it.
-      FArray<D> neg0, neg1;
-      if (a == 1) {
-        neg0 = detail::negatedPlanes(planes0[l].planes[0]);
-        neg1 = detail::negatedPlanes(planes1[l].planes[0]);
-      }
-      ApertureInputs<D> ai;
-      ai.planes0 = a == 0 ? planes0[l].planes[0].view() : neg0.view();
-      ai.planes1 = a == 0 ? planes1[l].planes[0].view() : neg1.view();
-      ai.frac0 = componentView(frac0[l].constView(), a);
-      ai.frac1 = componentView(frac_[l].constView(), a);
-      ai.velocity0 = vField[l].constView();
-      ai.dt = dt;
-      ai.dx = dx;
-      std::array<FArray<D>, D> A;
-      std::array<View, D> Av;
-      for (int d = 0; d < D; ++d) {
-        A[d].define(surroundingNodes(vb, d), 1);
-        Av[d] = A[d].view();
-      }
-      FArray<D> AB(vb, 1, 0.0), nT(vb, 3, 0.0);
-      spaceTimeApertures<D>(vb, ai, Av, AB.view(), nT.view());
-      FArray<D> has = detail::copyOf(hasStar_[l]), FB = detail::copyOf(fB_[a][l]);
+      // Step 5b. F^B where A^B ≠ 0 but no interface problem gave one (§6.2.2).
+      const std::array<FArray<D>, D>& A = aps[a][l].A;
+      const FArray<D>& AB = aps[a][l].AB;
+      const ConstView frac0a = componentView(frac0[l].constView(), a), frac1a = componentView(frac_[l].constView(), a);
+      FArray<D> has = detail::copyOf(hasFB_[a][l]), FB = detail::copyOf(fB_[a][l]);
       rep.unresolvedFB += estimateMissingBoundaryFlux<D>(vb, nc, AB.view(), has.view(), FB.view());
       // Step 6. The phase's own CTU fluxes on its present and extended cells (§4.2).
       const Box<D> gm = grow(vb, m->ghost());
@@ -388,8 +528,8 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       }
       in.boundaryFlux = FB.view();
       in.boundaryAperture = AB.view();
-      in.frac0 = ai.frac0;
-      in.frac1 = ai.frac1;
+      in.frac0 = frac0a;
+      in.frac1 = frac1a;
       in.dt = dt;
       in.dx = dx;
       hybridUpdate<D>(vb, in, Uref[l].view(), deficit[l].view());
@@ -397,7 +537,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       // before the redistribution. They change U^ref, not the deficit (which eq. 15
       // takes from the difference of two updates that both carry them).
       if (m->sourcePlacement() == SourcePlacement::BeforeRedistribution)
-        detail::sourcesWherePresent<D>(*m, l, vb, U0[l].view(), Uref[l].view(), ai.frac1, dt);
+        detail::sourcesWherePresent<D>(*m, l, vb, U0[l].view(), Uref[l].view(), frac1a, dt);
       // The ledger: what leaves the domain through this box's boundary faces (Σ A F,
       // outward positive).
       std::vector<Real> out(nc, 0.0);
@@ -463,7 +603,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   if (D > 1 && options_.curlDiffusion > 0) {
     frac_.exchange();
     scalarBC_.fill(frac_);
-    for (int a = 0; a < 2; ++a)
+    for (int a = 0; a < N; ++a)
       if (MaterialPhase<D>* m = phases_[a].material.get()) m->constraintPasses(frac_, a, options_.curlDiffusion);
   }
   rep.interfaceCells = interfaces_;

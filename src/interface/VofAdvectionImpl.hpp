@@ -225,8 +225,10 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
             if (M(i, j, k, a) == 0) lt[a] += lt[a] / soft * (1 - sum);
         } else {
           const Real mBar = inv > 0 ? 1 / inv : 0;  // eq. 23b
-          for (int a = 0; a < nPh; ++a)              // eq. 26
-            lt[a] += lt[a] * mBar / (moduli ? M(i, j, k, a) : Real(1)) * (1 - sum);
+          for (int a = 0; a < nPh; ++a) {  // eq. 26
+            const Real m = moduli ? M(i, j, k, a) : Real(1);
+            if (m != 0) lt[a] += lt[a] * mBar / m * (1 - sum);  // (a zero-modulus phase has Λ̃ = 0 here)
+          }
         }
       }
       for (int a = 0; a < nPh; ++a) {
@@ -237,7 +239,23 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
         else if (v >= 1 - eps) v = 1;
         lm[a] = v;
       }
-      if (nPh == 2) lm[1] = 1 - lm[0];
+      if (nPh == 2) {
+        lm[1] = 1 - lm[0];
+      } else {
+        // With N > 2 eq. 27 leaves Σ Λ ≠ 1 by up to (N − 1)ε where it floored a phase;
+        // the sum is restored (a renormalization as §3.2 asks of N phases): a phase set
+        // full leaves the others nothing, otherwise the fractions are scaled.
+        Real s = 0;
+        int fullPhase = -1;
+        for (int a = 0; a < nPh; ++a) {
+          s += lm[a];
+          if (lm[a] == 1 && fullPhase < 0) fullPhase = a;
+        }
+        if (fullPhase >= 0)
+          for (int a = 0; a < nPh; ++a) lm[a] = a == fullPhase ? Real(1) : Real(0);
+        else if (s > 0 && s != 1)
+          for (int a = 0; a < nPh; ++a) lm[a] /= s;
+      }
       for (int a = 0; a < nPh; ++a) {
         floored += std::abs(lm[a] - lt[a]) * vol;
         L(i, j, k, a) = lm[a];

@@ -19,46 +19,60 @@ using io::Length;
 using io::NumRange;
 using io::TableSpec;
 
-std::shared_ptr<TableSpec> sideSpec(const char* which) {
-  auto t = TableSpec::make(fmt::format("The initial state on the {} of x0.", which));
-  t->add(KeySpec::string("material", "a [[material]] name, or \"vacuum\"").required());
-  t->add(KeySpec::reals("v", "velocity [km/s]").byDefaultEach(0.0).withLength(Length::point()));
-  t->add(KeySpec::real("rho", "density [g/cc]; for a solid, sets g = (rho/rho0)^(1/3) I")
+}  // namespace
+
+void addSideStateKeys(TableSpec& t) {
+  t.add(KeySpec::reals("v", "velocity [km/s]").byDefaultEach(0.0).withLength(Length::point()));
+  t.add(KeySpec::real("rho", "density [g/cc]; for a solid, sets g = (rho/rho0)^(1/3) I")
              .optional()
              .in(NumRange::greaterThan(0)));
-  t->add(KeySpec::real("p", "pressure [GPa] (fluids; give p or e)").optional().in(NumRange::atLeast(0)));
-  t->add(KeySpec::real("e", "specific internal energy [kJ/g]; a solid without it has the thermal "
+  t.add(KeySpec::real("p", "pressure [GPa] (fluids; give p or e)").optional().in(NumRange::atLeast(0)));
+  t.add(KeySpec::real("e", "specific internal energy [kJ/g]; a solid without it has the thermal "
                             "energy of eq. (111) zero (eq. 121)")
              .optional());
-  t->add(KeySpec::real("Q", "chemical energy still to be released [kJ/g] (fluids), eq. (92)")
+  t.add(KeySpec::real("Q", "chemical energy still to be released [kJ/g] (fluids), eq. (92)")
              .byDefault(0.0)
              .in(NumRange::atLeast(0)));
-  t->add(KeySpec::reals("g", "diagonal of the inverse deformation g (solids, uniaxial strain)")
+  t.add(KeySpec::reals("g", "diagonal of the inverse deformation g (solids, uniaxial strain)")
              .optional()
              .withLength(Length::exactly(3))
              .in(NumRange::greaterThan(0)));
-  t->add(KeySpec::reals("Fp", "diagonal of the plastic deformation Fp (solids; product 1)")
+  t.add(KeySpec::reals("Fp", "diagonal of the plastic deformation Fp (solids; product 1)")
              .byDefaultEach(1.0)
              .withLength(Length::exactly(3))
              .in(NumRange::greaterThan(0)));
-  t->add(KeySpec::real("kappa", "work-hardening parameter kappa (solids), eq. (119b)")
+  t.add(KeySpec::real("kappa", "work-hardening parameter kappa (solids), eq. (119b)")
              .byDefault(0.0)
              .in(NumRange::atLeast(0)));
+}
+
+namespace {
+
+std::shared_ptr<TableSpec> sideSpec(const char* which) {
+  auto t = TableSpec::make(fmt::format("The initial state on the {} of x0.", which));
+  t->add(KeySpec::string("material", "a [[material]] name, or \"vacuum\"").required());
+  addSideStateKeys(*t);
   return t;
 }
 
-// Checks one side against the declared materials (RuleContext).
-void checkSide(io::RuleContext& c, const std::string& side, const std::set<std::string>& gases,
-               const std::set<std::string>& solids) {
-  const std::string path = "riemann." + side;
-  auto mat = c.string(path + ".material");
+}  // namespace
+
+void checkSideState(io::RuleContext& c, const std::string& path, const std::optional<std::string>& mat) {
   if (!mat) return;
+  std::set<std::string> gases, solids;
+  for (std::size_t i = 0; i < c.count("material"); ++i) {
+    const std::string p = fmt::format("material[{}]", i);
+    auto name = c.string(p + ".name");
+    auto model = c.string(p + ".model");
+    if (!name || !model) continue;
+    (*model == "elastic-plastic-solid" ? solids : gases).insert(*name);
+  }
   // "rigid" (a wall at rest) is a phase of the coupled solver only: the exact oracle has
   // no wall side (its solution is the mirror problem's).
   const bool rigid = *mat == "rigid" && c.string("run.physics").value_or("") == "coupled";
   const bool vac = *mat == "vacuum" || rigid, gas = gases.count(*mat) > 0, solid = solids.count(*mat) > 0;
   if (!vac && !gas && !solid) {
-    c.error(path + ".material",
+    c.error(c.node(path + ".material") ? path + ".material" : path,
             fmt::format("{}.material = \"{}\" names no [[material]] (and is not \"vacuum\"{})", path, *mat,
                         *mat == "rigid" ? "; \"rigid\" needs run.physics = \"coupled\"" : ""));
     return;
@@ -88,6 +102,10 @@ void checkSide(io::RuleContext& c, const std::string& side, const std::set<std::
   }
 }
 
+namespace {
+void checkSide(io::RuleContext& c, const std::string& side) {
+  checkSideState(c, "riemann." + side, c.string("riemann." + side + ".material"));
+}
 }  // namespace
 
 void registerRiemannKeys(io::Schema& s) {
@@ -103,16 +121,8 @@ void registerRiemannKeys(io::Schema& s) {
                                   "with the state keys their model needs",
              [](io::RuleContext& c) {
                if (!c.node("riemann")) return;
-               std::set<std::string> gases, solids;
-               for (std::size_t i = 0; i < c.count("material"); ++i) {
-                 const std::string p = fmt::format("material[{}]", i);
-                 auto name = c.string(p + ".name");
-                 auto model = c.string(p + ".model");
-                 if (!name || !model) continue;
-                 (*model == "elastic-plastic-solid" ? solids : gases).insert(*name);
-               }
-               checkSide(c, "left", gases, solids);
-               checkSide(c, "right", gases, solids);
+               checkSide(c, "left");
+               checkSide(c, "right");
                if (c.string("riemann.left.material").value_or("") == "vacuum" &&
                    c.string("riemann.right.material").value_or("") == "vacuum")
                  c.error("riemann", "riemann: both sides are vacuum");
@@ -174,10 +184,15 @@ RiemannSetup readRiemann(const io::Deck& deck) {
   RiemannSetup r;
   r.x0 = deck.getReal("riemann.x0");
   r.stick = deck.getBool("riemann.stick");
-  auto side = [&](const std::string& w) {
-    const std::string p = "riemann." + w + ".";
+  r.left = readSideState(deck, "riemann.left", deck.getString("riemann.left.material"));
+  r.right = readSideState(deck, "riemann.right", deck.getString("riemann.right.material"));
+  return r;
+}
+
+RiemannSide readSideState(const io::Deck& deck, const std::string& path, const std::string& material) {
+    const std::string p = path + ".";
     RiemannSide s;
-    s.material = deck.getString(p + "material");
+    s.material = material;
     const auto v = deck.getReals(p + "v");
     s.v = materials::Vec3(v[0], v[1], v[2]);
     if (deck.has(p + "rho")) s.rho = deck.getReal(p + "rho");
@@ -192,10 +207,6 @@ RiemannSetup readRiemann(const io::Deck& deck) {
     s.Fp = materials::Vec3(fp[0], fp[1], fp[2]);
     s.kappa = deck.getReal(p + "kappa");
     return s;
-  };
-  r.left = side("left");
-  r.right = side("right");
-  return r;
 }
 
 }  // namespace cesf::setup

@@ -56,6 +56,18 @@ struct RiemannSetup {
 /// Adds `[riemann]` (and run.physics = "riemann") to `s`.
 void registerRiemannKeys(io::Schema& s);
 
+/// Adds the keys of one side's state (v, rho, p, e, Q, g, Fp, kappa; not `material`) to
+/// `t`: the [riemann] sides, the phases of [[coupled.phase]] and their regions.
+void addSideStateKeys(io::TableSpec& t);
+
+/// Rule helper: the state at deck table `path` (keys of addSideStateKeys) suits the
+/// material `material` (a [[material]] name, "vacuum", or, with run.physics = "coupled",
+/// "rigid"): the keys its model needs, none it does not use. Errors name `path`.
+void checkSideState(io::RuleContext& c, const std::string& path, const std::optional<std::string>& material);
+
+/// Reads the state at `path` of a validated deck for `material`.
+RiemannSide readSideState(const io::Deck& deck, const std::string& path, const std::string& material);
+
 /// Reads the `[riemann]` section of a validated deck; InputError when it is absent.
 RiemannSetup readRiemann(const io::Deck& deck);
 

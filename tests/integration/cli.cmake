@@ -148,3 +148,26 @@ add_test(NAME coupled_oblique_table2_diagonal_3d
           ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml 40 ${CMAKE_BINARY_DIR}/test-coupled-oblique-3d
           60,60,60)
 set_tests_properties(coupled_oblique_table2_diagonal_3d PROPERTIES TIMEOUT 900)
+
+# Three-phase levels: a phase the waves do not reach changes nothing. Table II with a
+# vacuum beyond the cold gas (1D) and in a corner of the 30° problem (2D) against the
+# two-phase runs: equal to round-off (check_spectator.py states the bound).
+add_test(NAME coupled_spectator_phase_1d
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_spectator.py $<TARGET_FILE:cesf>
+          ${CMAKE_SOURCE_DIR}/verification/three-phase/table2-spectator-vacuum.toml
+          ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml ${CMAKE_BINARY_DIR}/test-spectator-1d
+          1,0,0 105 --set grid.hi=[130.0] --set grid.cells=[520])
+set_tests_properties(coupled_spectator_phase_1d PROPERTIES TIMEOUT 120)
+add_test(NAME coupled_spectator_phase_2d
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_spectator.py $<TARGET_FILE:cesf>
+          ${CMAKE_SOURCE_DIR}/verification/three-phase/table2-30deg-spectator-vacuum.toml
+          ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-30deg.toml ${CMAKE_BINARY_DIR}/test-spectator-2d
+          0.8660254037844386,0.5,0 120 --set grid.cells=[60,60])
+set_tests_properties(coupled_spectator_phase_2d PROPERTIES TIMEOUT 120)
+# The 30° interface reaching the outflow boundary x = 100 (it used to trap a gas sliver in
+# the last column, whose density grew until it went negative at step 145): the run ends
+# at t = 10 with every state admissible and the ledger balanced (both checked by the run).
+add_test(NAME coupled_interface_leaves_through_outflow
+  COMMAND $<TARGET_FILE:cesf> run ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-30deg.toml
+          --set grid.hi=[100.0,120.0] --set grid.cells=[150,180] --out ${CMAKE_BINARY_DIR}/test-outflow-crossing -q)
+set_tests_properties(coupled_interface_leaves_through_outflow PROPERTIES TIMEOUT 300)

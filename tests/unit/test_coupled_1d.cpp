@@ -50,7 +50,7 @@ struct Problem {
         std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid()), solid::SolidOptions{});
     auto cu = std::make_unique<SolidPhase>(layout, sp, kinds);
     copper = cu.get();
-    std::array<CoupledPhase<1>, 2> phases;
+    std::vector<CoupledPhase<1>> phases(2);
     phases[0] = {"copper", std::move(cu)};
     if (!vacuum) {
       materials::GasParams gp = materials::pbx9404LikeGas();
@@ -302,7 +302,7 @@ struct GasWall {
         fp(std::make_shared<const fluid::FluidPhysics>(std::make_shared<materials::ReactingIdealGas>(gp), fo)) {
     auto g = std::make_unique<GasPhase>(layout, fp, kinds);
     gas = g.get();
-    std::array<CoupledPhase<1>, 2> phases;
+    std::vector<CoupledPhase<1>> phases(2);
     phases[0] = {"gas", std::move(g), false};
     phases[1] = {"rigid", nullptr, true};
     level = std::make_unique<CoupledLevel<1>>(layout, std::move(phases), kinds);

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""A phase that takes no part changes nothing (issue #14, three-phase levels).
+
+Usage: check_spectator.py CESF DECK3 DECK2 WORK NORMAL BOUND [--set K=V ...]
+
+Runs DECK3 (three phases by [[coupled.phase]]: copper, gas and a vacuum the waves do not
+reach) and DECK2 (the same copper-gas problem as two phases), both with the --set
+options, and compares their last plotfiles in the cells with NORMAL . x < BOUND (cell
+centres; NORMAL given as "nx,ny,nz"). The three-phase path reconstructs every phase's
+planes on its own, renormalizes the fractions by eq. (26) with the moduli and pairs the
+phases cell by cell; the two-phase path negates phase 0's planes and has sum Lambda = 1 by
+construction. Both start from the same data to round-off, so they must agree to
+round-off grown over the run: each field within 1e-10 of its largest magnitude (the
+measured differences are 1e-14 to 2e-12 after 400 steps in 1D and 50 in 2D; an O(h)
+discrepancy of the method would be 1e-2). Also checks the three-phase run's ledger
+(residual below 1e-13: round-off of the sums) and that the vacuum phase was there.
+"""
+import json
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+cesf, deck3, deck2, work, normal, bound = sys.argv[1:7]
+sets = []
+for s in sys.argv[7:]:
+    if s != "--set":
+        sets += ["--set", s]
+n = np.array([float(x) for x in normal.split(",")])
+bound = float(bound)
+
+
+def run(deck, out):
+    subprocess.run([cesf, "run", deck, "--out", out, "-q"] + sets, check=True)
+    with open(f"{out}/summary.json") as f:
+        summary = json.load(f)
+    last = sorted(p for p in __import__("os").listdir(out) if p.startswith("plt") and p.endswith(".h5"))[-1]
+    return summary, f"{out}/{last}"
+
+
+def load(path):
+    """The level-0 fields of a plotfile as arrays over the domain (1D or 2D), and cell centres."""
+    h = h5py.File(path, "r")
+    names = [h.attrs[f"component_{i}"].decode() for i in range(h.attrs["num_components"])]
+    lev = h["level_0"]
+    data = lev["data:datatype=0"][()]
+    boxes = lev["boxes"][()]
+    dim = len(boxes[0]) // 2
+    dx = float(lev.attrs["dx"])
+    plo = h.attrs["prob_lo"] if "prob_lo" in h.attrs else None
+    lo = np.array([float(plo[d]) for d in range(dim)]) if plo is not None else np.zeros(dim)
+    hi = np.max([[b[dim + d] for d in range(dim)] for b in boxes], axis=0) + 1
+    out = {k: np.zeros(tuple(hi[::-1])) for k in names}
+    off = 0
+    for b in boxes:
+        blo = [b[d] for d in range(dim)]
+        bhi = [b[dim + d] for d in range(dim)]
+        shape = tuple(bhi[d] - blo[d] + 1 for d in reversed(range(dim)))
+        size = int(np.prod(shape))
+        sl = tuple(slice(blo[d], bhi[d] + 1) for d in reversed(range(dim)))
+        for k in names:
+            out[k][sl] = data[off:off + size].reshape(shape)
+            off += size
+    idx = np.indices(tuple(hi[::-1]))
+    centre = [lo[d] + (idx[dim - 1 - d] + 0.5) * dx for d in range(dim)]
+    proj = sum(n[d] * centre[d] for d in range(dim))
+    return out, proj, float(h.attrs["time"])
+
+
+s3, p3 = run(deck3, f"{work}/three")
+s2, p2 = run(deck2, f"{work}/two")
+a, proj, ta = load(p3)
+b, _, tb = load(p2)
+ok = True
+if ta != tb:
+    print(f"the runs ended at different times {ta} and {tb}")
+    ok = False
+mask = proj < bound
+fields = ["fraction_copper", "fraction_gas", "copper_density", "copper_velocity_x", "copper_pressure",
+          "gas_density", "gas_velocity_x", "gas_pressure"]
+for k in fields:
+    scale = np.abs(b[k][mask]).max()
+    diff = np.abs(a[k][mask] - b[k][mask]).max()
+    print(f"{k:20s} max |three - two| = {diff:.3e} (largest |value| {scale:.3e})")
+    if not diff <= 1e-10 * scale:
+        print(f"  {k}: differs by more than round-off")
+        ok = False
+if not a["fraction_vacuum"].max() > 0:
+    print("the vacuum phase is missing from the three-phase run")
+    ok = False
+r = s3["metrics"]["ledger.residual_max"]
+print(f"three-phase ledger residual {r:.3e}")
+if not r < 1e-13:
+    ok = False
+sys.exit(0 if ok else 1)
