@@ -141,6 +141,7 @@ OutputSchedule::OutputSchedule(const io::Deck& deck, const std::string& dir) : d
   interval_ = deck.getInt("output.plot_interval");
   plotDt_ = deck.getReal("output.plot_dt");
   nextPlot_ = plotDt_;
+  if (deck.has("output.plot_times")) times_ = deck.getReals("output.plot_times");
   hasLine_ = deck.has("output.lineout_start") && deck.has("output.lineout_end");
   if (hasLine_) {
     const auto a = deck.getReals("output.lineout_start"), b = deck.getReals("output.lineout_end");
@@ -151,8 +152,16 @@ OutputSchedule::OutputSchedule(const io::Deck& deck, const std::string& dir) : d
   makeOutputFolder(dir_);
 }
 
+std::optional<double> OutputSchedule::nextPlotTime(double t) const {
+  for (double tp : times_)
+    if (tp > t * (1 + 1e-12)) return tp;
+  return std::nullopt;
+}
+
 bool OutputSchedule::plotDue(long step, double t) {
   if (interval_ > 0 && step % interval_ == 0) return true;
+  for (double tp : times_)
+    if (t > 0 && std::abs(t - tp) <= 1e-12 * tp) return true;
   if (plotDt_ > 0 && t >= nextPlot_ * (1 - 1e-12)) {
     while (nextPlot_ <= t * (1 + 1e-12)) nextPlot_ += plotDt_;
     return true;

@@ -91,8 +91,12 @@ class OutputSchedule {
   /// From now on the outputs are those of a failed step: `<prefix><step>_failed.h5` (and
   /// `lineout<step>_failed.csv`), so that no good output of that step is overwritten.
   void markFailed() { failed_ = true; }
-  /// True after a step that ends a plot interval or crosses a multiple of plot_dt.
+  /// True after a step that ends a plot interval, crosses a multiple of plot_dt or lands
+  /// on one of plot_times.
   bool plotDue(long step, double t);
+  /// The first of output.plot_times after t (within round-off), if any: the time loop
+  /// shortens the step to land on it.
+  std::optional<double> nextPlotTime(double t) const;
   bool hasLineOut() const { return hasLine_; }
   const std::array<Real, 3>& lineStart() const { return start_; }
   const std::array<Real, 3>& lineEnd() const { return end_; }
@@ -102,6 +106,7 @@ class OutputSchedule {
   std::string dir_, prefix_;
   long interval_ = 0;
   double plotDt_ = 0, nextPlot_ = 0;
+  std::vector<double> times_;  ///< output.plot_times
   bool hasLine_ = false, failed_ = false;
   std::array<Real, 3> start_{}, end_{};
   int npts_ = 0;

@@ -147,13 +147,16 @@ void runTimeLoop(const io::Deck& deck, const RunOptions& opts, OutputSchedule& o
       } else {
         dt = std::min(cfl * dtStable1, tEnd - t);
       }
+      // Land on the next of output.plot_times (within a step of it).
+      const std::optional<double> tPlot = fixedSteps > 0 ? std::nullopt : out.nextPlotTime(t);
+      if (tPlot && *tPlot < tEnd) dt = std::min(dt, static_cast<Real>(*tPlot) - t);
       try {
         advance(dt);
       } catch (const RunError& e) {
         // The step, the time and the step length belong in every diagnosis of a step.
         throw e.withPrefix(fmt::format("in step {} (t = {:.6g}, dt = {:.6g}): ", n, t, dt));
       }
-      t = (tEnd - t - dt <= 0) ? tEnd : t + dt;
+      t = (tEnd - t - dt <= 0) ? tEnd : (tPlot && *tPlot - t - dt <= 0 ? static_cast<Real>(*tPlot) : t + dt);
       sum.cellUpdates += static_cast<double>(sum.cells);
       check(n, t);
       // The next step's stable step, now: it checks every cell's state (a state that

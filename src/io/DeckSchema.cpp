@@ -262,6 +262,10 @@ void registerCoreKeys(Schema& s) {
   out.add(KeySpec::real("plot_dt", "write a plot file every plot_dt of simulated time [time]; 0 = off")
               .byDefault(0.0)
               .in(NumRange::atLeast(0)));
+  out.add(KeySpec::reals("plot_times", "also write a plot file at each of these times exactly, increasing, below "
+                                       "run.t_end (the steps before them are shortened to land on them) [time]")
+              .optional()
+              .in(NumRange::greaterThan(0)));
   out.add(KeySpec::reals("lineout_start", "start point of a line-out written with each plot [length]")
               .withLength(Length::dim()));
   out.add(KeySpec::reals("lineout_end", "end point of the line-out [length]").withLength(Length::dim()));
@@ -320,6 +324,19 @@ void registerCoreKeys(Schema& s) {
                  c.error(p, fmt::format("{} = \"{}\" does not name a declared [[scalar]] (declared: {})", p, *n,
                                         known.empty() ? "none" : known));
                }
+             }});
+  s.addRule({"plot-times-increasing", "output.plot_times increase and lie below run.t_end",
+             [](RuleContext& c) {
+               auto ts = c.reals("output.plot_times");
+               if (!ts) return;
+               for (std::size_t i = 1; i < ts->size(); ++i)
+                 if (!((*ts)[i] > (*ts)[i - 1]))
+                   c.error("output.plot_times", fmt::format("output.plot_times must increase: entry {} is {} after {}",
+                                                            i, (*ts)[i], (*ts)[i - 1]));
+               if (auto te = c.real("run.t_end"); te && !ts->empty() && !(ts->back() < *te))
+                 c.error("output.plot_times", fmt::format("output.plot_times: {} is not below run.t_end = {} (the "
+                                                          "end is always written)",
+                                                          ts->back(), *te));
              }});
   s.addRule({"plot-interval-or-dt", "output.plot_interval and output.plot_dt are not both set (> 0)",
              [](RuleContext& c) {
