@@ -111,6 +111,11 @@ class MaterialPhase {
   virtual void boundaryFlux(int l, int i, int j, int k, const InterfaceSide& side, const Mat3& R,
                             const materials::Vec3& nOut, const materials::Vec3& tOut, const materials::Vec3& v,
                             const materials::Vec3& c, Real* F) const = 0;
+  /// The physical flux of the cell's own state through a surface of unit normal n (grid
+  /// frame), F(U)·n = Σ_d n_d F_d(U) (the phase's face flux with that state on both
+  /// sides). It closes the apertures of a cell the phase fills at both times whose faces
+  /// do not close (eq. 42's mean next to a cut cell): a uniform state then stays uniform.
+  virtual void ownFlux(int l, int i, int j, int k, const materials::Vec3& n, Real* F) const = 0;
   /// The Cauchy stress of a cell's state (a fluid's −P I).
   virtual Mat3 stress(int l, int i, int j, int k) const = 0;
   /// The modulus M of the fractions' eq. (26) at a cell's state: a fluid's isentropic
@@ -141,6 +146,10 @@ class MaterialPhase {
   }
   /// The tracing's reach (1 PLM, 2 PPM) for the first-order mask.
   virtual int reach() const = 0;
+  /// Whether the state of cell (i, j, k) of `U` (this phase's components, e.g. U() of
+  /// box l or a U^ref) is one the phase can hold: a fluid's ρ > 0 and internal energy
+  /// > 0, a solid's ρ > 0.
+  virtual bool admissible(ConstView U, int i, int j, int k) const = 0;
 };
 
 /// One phase of a coupled level: a material (fluid or solid), vacuum, or a rigid wall at
@@ -159,6 +168,7 @@ struct CoupledStepReport {
   long unresolvedFB = 0;       ///< cells with A^B ≠ 0 and no F^B to estimate from
   std::vector<std::vector<Real>> unplaced;  ///< per phase, deficits with no receiver (level-wide sums)
   long renormalizedFaces = 0;  ///< faces whose apertures were scaled (more than two phases)
+  long refusedCells = 0;       ///< cells that refused redistribution shares (a second pass)
   interface::VofStepStats vof;
 };
 
@@ -226,6 +236,13 @@ class CoupledLevel {
   void extendPhases();
   void correctExtendedVelocities();
   void solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes, Real dt);
+  /// F^B in the cells with A^B ≠ 0 that the tⁿ problems left without one (what this
+  /// code adds to §6.2.2): a cell counted full by the apertures, or nearly full at both
+  /// times, takes its own state's flux through ñ; the others are left to the neighbours'
+  /// mean (Step 5c). Collective (exchanges F^B and its flags).
+  template <class Apertures, class Planes>
+  void closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1, const LevelData<D>& frac0,
+                      Real dt);
 
   const BoxLayout<D>& layout_;
   std::vector<CoupledPhase<D>> phases_;

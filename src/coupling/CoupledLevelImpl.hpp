@@ -43,24 +43,30 @@ FArray<D> negatedPlanes(const FArray<D>& p) {
 }
 
 /// A phase's sources on box l (MaterialPhase::sources) before the redistribution, only
-/// where it is at tⁿ⁺¹ (frac1 > 0): elsewhere U^ref (all deficit, no state) is set to U0
-/// for the call (a state the sources accept) and put back after.
+/// where it is at tⁿ⁺¹ (frac1 > 0) with a state it can hold: elsewhere U^ref (all
+/// deficit, no state; or a cut cell's hybrid state that only the redistribution makes
+/// admissible, as a cold explosive's next to a strong shock) is set to U0 for the call
+/// (a state the sources accept) and put back after. A cell so skipped has no source this
+/// step (a cold explosive's reaction rate is 0 below its threshold anyway).
 template <int D>
 void sourcesWherePresent(MaterialPhase<D>& m, int l, const Box<D>& cells, ConstView U0, View U1, ConstView frac1,
                          Real dt) {
   const int nc = m.nComp();
   std::vector<Real> kept;
+  std::vector<char> skip;
   forEachCell(cells, [&](int i, int j, int k) {
-    if (frac1(i, j, k) > 0) return;
+    const bool s = !(frac1(i, j, k) > 0) || !m.admissible(U1, i, j, k);
+    skip.push_back(s);
+    if (!s) return;
     for (int c = 0; c < nc; ++c) {
       kept.push_back(U1(i, j, k, c));
       U1(i, j, k, c) = U0(i, j, k, c);
     }
   });
   m.sources(l, U0, U1, dt);
-  std::size_t n = 0;
+  std::size_t n = 0, q = 0;
   forEachCell(cells, [&](int i, int j, int k) {
-    if (frac1(i, j, k) > 0) return;
+    if (!skip[q++]) return;
     for (int c = 0; c < nc; ++c) U1(i, j, k, c) = kept[n++];
   });
 }
@@ -351,6 +357,58 @@ Real CoupledLevel<D>::stableDt(Real cfl) {
 }
 
 template <int D>
+template <class Apertures, class Planes>
+void CoupledLevel<D>::closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1,
+                                     const LevelData<D>& frac0, Real dt) {
+  const int N = numPhases();
+  hydro::collectively([&] {
+  for (int a = 0; a < N; ++a) {
+    MaterialPhase<D>* m = phases_[a].material.get();
+    if (!m) continue;
+    const int nc = m->nComp();
+    for (int l = 0; l < frac_.numLocal(); ++l) {
+      const ConstView ab = aps[a][l].AB.view(), nt = aps[a][l].nT.view();
+      const ConstView L0 = frac0[l].constView(), L1 = frac_[l].constView();
+      const ConstView p0 = planes0[l].planes[N == 2 ? 0 : a].constView(), p1 = planes1[l].planes[N == 2 ? 0 : a].constView();
+      auto plane = [&](ConstView p, int i, int j, int k) {
+        bool any = false;
+        for (int d = 0; d < D; ++d) any = any || p(i, j, k, d) != 0;
+        return any;
+      };
+      const View hv = hasFB_[a][l].view(), fv = fB_[a][l].view();
+      Real F[64];
+      forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
+        if (ab(i, j, k) == 0 || hv(i, j, k) != 0) return;
+        const materials::Vec3 n(nt(i, j, k, 0), nt(i, j, k, 1), nt(i, j, k, 2));  // out of phase a (eq. 47)
+        // A cell the apertures count as full (no plane at either time, Λⁿ + Λⁿ⁺¹ ≥ 1), or
+        // nearly full at both times (another phase's sliver of at most kSliver arriving
+        // or leaving): its apertures fail to close because eq. (42) averaged a face with
+        // a cut neighbour's estimate, or by the sliver's share; its own state's flux
+        // through ñ closes them (a uniform state stays uniform; a sliver's own interface
+        // problem would differ from it by the sliver's share). Left to the neighbours'
+        // mean (Step 5c) such a cell took, next to the can's detonation front, a shocked
+        // cut cell's traction on its cold explosive, whose internal energy went negative.
+        constexpr Real kSliver = 1e-3;
+        const bool full = L0(i, j, k, a) + L1(i, j, k, a) >= 1 && !plane(p0, i, j, k) && !plane(p1, i, j, k);
+        const bool nearlyFull = L0(i, j, k, a) >= 1 - kSliver && L1(i, j, k, a) >= 1 - kSliver;
+        if (full || nearlyFull) {
+          m->ownFlux(l, i, j, k, n, F);
+          for (int c = 0; c < nc; ++c) fv(i, j, k, c) = F[c];
+          hv(i, j, k) = 3;  // not an interface's F^B: not averaged by the neighbours' estimates
+          return;
+        }
+      });
+    }
+  }
+  });
+  for (int a = 0; a < N; ++a)
+    if (phases_[a].material) {
+      fB_[a].exchange();
+      hasFB_[a].exchange();
+    }
+}
+
+template <int D>
 CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   CoupledStepReport rep;
   const int N = numPhases();
@@ -474,7 +532,10 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         if (phases_[a].material) interfaceAperture<D>(frac_.validBox(l), aps[a][l].views(), aps[a][l].AB.view(), aps[a][l].nT.view());
     }
 
-  // Steps 5b–7 for each material phase.
+  // Step 5b. F^B where A^B ≠ 0 and the tⁿ interface problems gave none (§6.2.2).
+  closeApertures(aps, planes0, planes1, frac0, dt);
+
+  // Steps 5c–7 for each material phase.
   for (int a = 0; a < N; ++a) {
     MaterialPhase<D>* m = phases_[a].material.get();
     if (!m) continue;
@@ -502,7 +563,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         U0[l] = detail::copyOf(U[l]);
         continue;
       }
-      // Step 5b. F^B where A^B ≠ 0 but no interface problem gave one (§6.2.2).
+      // Step 5c. F^B where A^B ≠ 0 and still none: the neighbours' mean (§6.2.2).
       const std::array<FArray<D>, D>& A = aps[a][l].A;
       const FArray<D>& AB = aps[a][l].AB;
       const ConstView frac0a = componentView(frac0[l].constView(), a), frac1a = componentView(frac_[l].constView(), a);
@@ -574,15 +635,61 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     Uref.exchange();
     deficit.exchange();
     std::vector<std::vector<Real>> lostByBox;
+    auto redistributeAll = [&](const LevelData<D>* accept) {
+      lostByBox.clear();
+      hydro::collectively([&] {
+        for (int l = 0; l < frac_.numLocal(); ++l) {
+          std::vector<Real> lost(nc, 0.0);
+          redistribute<D>(U.validBox(l), nc, componentView(frac_[l].constView(), a), Uref[l].constView(),
+                          deficit[l].constView(), 0, dx, U[l].view(), lost.data(),
+                          accept ? (*accept)[l].constView() : ConstView());
+          lostByBox.push_back(std::move(lost));
+        }
+      });
+    };
+    redistributeAll(nullptr);
+    // A second pass where the first left a state the phase cannot hold (a cold gas ahead
+    // of a strong shock that received a share of a shocked cell's negative deficit):
+    // those cells refuse shares, their neighbours' deficits go to the others or stay
+    // (CutCellUpdate.hpp). Conservation is kept either way.
+    // A cell that refuses keeps refusing; the passes end when no new cell refuses (the
+    // refusing set only grows, so they end), or after kPasses (the run's admissibility
+    // check then stops it with the cell).
+    {
+      constexpr int kPasses = 8;
+      LevelData<D> accept;
+      bool made = false;
+      auto ensure = [&] {
+        if (made) return;
+        accept = LevelData<D>(layout_, 1, 2);
+        accept.setVal(1);
+        made = true;
+      };
+      for (int pass = 0; pass < kPasses; ++pass) {
+        long refused = 0;
+        for (int l = 0; l < frac_.numLocal(); ++l) {
+          const ConstView L1 = frac_[l].constView();
+          forEachCell(U.validBox(l), [&](int i, int j, int k) {
+            if (!(L1(i, j, k, a) > 0) || m->admissible(U[l].constView(), i, j, k)) return;
+            ensure();
+            if (accept[l].view()(i, j, k) == 0) return;  // already refusing
+            accept[l].view()(i, j, k) = 0;
+            ++refused;
+          });
+        }
+        refused = mpi::allSumInt(refused);
+        if (refused == 0) break;
+        ensure();
+        rep.refusedCells += refused;
+        accept.exchange();
+        redistributeAll(&accept);
+      }
+    }
     std::vector<Real> absent(nc);
     m->absentConserved(absent.data());
     hydro::collectively([&] {
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const Box<D>& vb = U.validBox(l);
-      std::vector<Real> lost(nc, 0.0);
-      redistribute<D>(vb, nc, componentView(frac_[l].constView(), a), Uref[l].constView(), deficit[l].constView(),
-                      0, dx, U[l].view(), lost.data());
-      lostByBox.push_back(std::move(lost));
       // Cells the phase has left hold its absent state.
       const View u = U[l].view();
       const ConstView L1 = frac_[l].constView();

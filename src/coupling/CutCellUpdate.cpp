@@ -35,10 +35,13 @@ void hybridUpdate(const Box<D>& cells, const CutCellInputs<D>& in, View Uref, Vi
 
 template <int D>
 void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Uref, ConstView deficit, int rhoComp,
-                  const std::array<Real, D>& dx, View U1, Real* unplaced) {
+                  const std::array<Real, D>& dx, View U1, Real* unplaced, ConstView accept) {
   Real V = 1;
   for (int d = 0; d < D; ++d) V *= dx[d];
-  auto weight = [&](int i, int j, int k) { return frac1(i, j, k) > 0 ? Uref(i, j, k, rhoComp) : Real(0); };
+  const bool masked = accept.p != nullptr;
+  auto weight = [&](int i, int j, int k) {
+    return frac1(i, j, k) > 0 && (!masked || accept(i, j, k) > 0) ? Uref(i, j, k, rhoComp) : Real(0);
+  };
   // Step 1. W of eq. (17) on the cells grown by 1 (the neighbours whose deficits are gathered).
   const Box<D> g1 = grow(cells, 1);
   FArray<D> W(g1, 1, 0.0);
@@ -64,8 +67,15 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
   forEachCell(cells, [&](int i, int j, int k) {
     const Real wc = weight(i, j, k);
     for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) = Uref(i, j, k, n);
-    if (unplaced && !(w(i, j, k) > 0))
-      for (int n = 0; n < ncomp; ++n) unplaced[n] += deficit(i, j, k, n);
+    if (!(w(i, j, k) > 0)) {
+      if (masked && frac1(i, j, k) > 0) {
+        // Every neighbour refuses: the cell keeps its deficit, which makes its state the
+        // conservative update's (U^ref + δM/(Λⁿ⁺¹V), eqs. 14–15).
+        for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) += deficit(i, j, k, n) / (frac1(i, j, k) * V);
+      } else if (unplaced) {
+        for (int n = 0; n < ncomp; ++n) unplaced[n] += deficit(i, j, k, n);
+      }
+    }
     if (!(wc > 0)) return;
     forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) {
       const Real Wl = w(a, b, c);
@@ -79,7 +89,7 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
 #define CESF_INSTANTIATE_CUTCELL(D)                                                                      \
   template void hybridUpdate<D>(const Box<D>&, const CutCellInputs<D>&, View, View);                   \
   template void redistribute<D>(const Box<D>&, int, ConstView, ConstView, ConstView, int,               \
-                                const std::array<Real, D>&, View, Real*);
+                                const std::array<Real, D>&, View, Real*, ConstView);
 CESF_INSTANTIATE_CUTCELL(1)
 CESF_INSTANTIATE_CUTCELL(2)
 CESF_INSTANTIATE_CUTCELL(3)

@@ -66,8 +66,17 @@ void hybridUpdate(const Box<D>& cells, const CutCellInputs<D>& in, View Uref, Vi
 /// Λⁿ⁺¹ = 0 get U^ref and no share. Reads deficit on `cells` grown by 1 and frac1, Uref
 /// on `cells` grown by 2. `unplaced` (ncomp, may be null) receives the summed deficits
 /// of the cells of `cells` that have no receiving neighbour (W = 0).
+///
+/// `accept` (optional, read on `cells` grown by 2): cells with accept = 0 take no share
+/// (weight 0), so their neighbours' deficits go to the others; a cell all of whose
+/// neighbours (itself included) refuse keeps its own deficit where Λⁿ⁺¹ > 0 — its state
+/// is then the conservative update's — and only a deficit of a cell the phase has left
+/// with no receiver is unplaced. Conservative like the unmasked form: every δM goes
+/// whole to its receivers or stays. The coupled step uses it for a second pass where the
+/// first left a state inadmissible (a cold gas ahead of a strong shock receiving a share
+/// of shocked material's negative deficit: its tiny internal energy went below 0).
 template <int D>
 void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Uref, ConstView deficit, int rhoComp,
-                  const std::array<Real, D>& dx, View U1, Real* unplaced = nullptr);
+                  const std::array<Real, D>& dx, View U1, Real* unplaced = nullptr, ConstView accept = ConstView());
 
 }  // namespace cesf::coupling

@@ -65,19 +65,23 @@ long estimateMissingBoundaryFlux(const Box<D>& cells, int ncomp, ConstView AB, V
   std::vector<Real> sum(ncomp);
   forEachCell(cells, [&](int i, int j, int k) {
     if (AB(i, j, k) == 0 || hasFB(i, j, k) != 0) return;
-    std::fill(sum.begin(), sum.end(), 0);
-    int count = 0;
-    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int e) {
-      if (hasFB(a, b, e) != 1) return;  // computed ones only, not other estimates
-      for (int n = 0; n < ncomp; ++n) sum[n] += FB(a, b, e, n);
-      ++count;
-    });
-    if (count == 0) {
-      ++unresolved;
+    // The 3^D neighbours first; where none has a computed F^B, the 5^D ones (a cell two
+    // cells from the nearest interface problem: where three phases meet, the
+    // renormalized apertures of a face next to a sliver leave a full cell a small A^B).
+    for (int r = 1; r <= 2; ++r) {
+      std::fill(sum.begin(), sum.end(), 0);
+      int count = 0;
+      forNeighbours<D>(i, j, k, r, [&](int a, int b, int e) {
+        if (hasFB(a, b, e) != 1) return;  // computed ones only, not other estimates
+        for (int n = 0; n < ncomp; ++n) sum[n] += FB(a, b, e, n);
+        ++count;
+      });
+      if (count == 0) continue;
+      for (int n = 0; n < ncomp; ++n) FB(i, j, k, n) = sum[n] / count;
+      hasFB(i, j, k) = 2;
       return;
     }
-    for (int n = 0; n < ncomp; ++n) FB(i, j, k, n) = sum[n] / count;
-    hasFB(i, j, k) = 2;
+    ++unresolved;
   });
   return unresolved;
 }

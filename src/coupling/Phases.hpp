@@ -209,6 +209,39 @@ class PhysicsPhase final : public MaterialPhase<D> {
     return phys_->template maxRate<D>(one, U_[l].view(), U_.domain().dx());
   }
 
+  void ownFlux(int l, int i, int j, int k, const materials::Vec3& n, Real* F) const override {
+    const Box<D> one(IntVect<D>::fromIJK(i, j, k), IntVect<D>::fromIJK(i, j, k));
+    FArray<D> q(one, NP), a(one, NA > 0 ? NA : 1);
+    phys_->template primitives<D>(one, U_[l].view(), q.view(), a.view());
+    hydro::RowsIn<NP> qr;
+    hydro::RowsIn<NA> ar;
+    for (int c = 0; c < NP; ++c) qr[c] = &q.view()(i, j, k, c);
+    for (int c = 0; c < NA; ++c) ar[c] = &a.view()(i, j, k, c);
+    Real Fd[NC];
+    hydro::RowsOut<NC> fr;
+    for (int c = 0; c < NC; ++c) fr[c] = &Fd[c];
+    for (int c = 0; c < NC; ++c) F[c] = 0;
+    for (int d = 0; d < D; ++d) {
+      if (n(d) == 0) continue;
+      phys_->fluxRow(d, 1, qr, ar, qr, ar, fr);  // the same state on both sides: F_d(U)
+      for (int c = 0; c < NC; ++c) F[c] += n(d) * Fd[c];
+    }
+  }
+
+  bool admissible(ConstView u, int i, int j, int k) const override {
+    if (!(u(i, j, k, 0) > 0)) return false;
+    if constexpr (kSolid) {
+      return true;
+    } else {
+      materials::FluidConserved c;
+      c.rho = u(i, j, k, fluid::URHO);
+      c.mom = materials::Vec3(u(i, j, k, fluid::UMX), u(i, j, k, fluid::UMY), u(i, j, k, fluid::UMZ));
+      c.rhoE = u(i, j, k, fluid::UENER);
+      c.rhoQ = u(i, j, k, fluid::URHOQ);
+      return materials::internalEnergy(c) > 0;
+    }
+  }
+
   void absentConserved(Real* U) const override {
     Real q[NP], a[NA];
     phys_->absentState(q, a);

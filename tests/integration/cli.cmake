@@ -171,3 +171,15 @@ add_test(NAME coupled_interface_leaves_through_outflow
   COMMAND $<TARGET_FILE:cesf> run ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-30deg.toml
           --set grid.hi=[100.0,120.0] --set grid.cells=[150,180] --out ${CMAKE_BINARY_DIR}/test-outflow-crossing -q)
 set_tests_properties(coupled_interface_leaves_through_outflow PROPERTIES TIMEOUT 300)
+# output.plot_times: plotfiles at exactly those times (Figs. 16-18 need t = 1.30, 2.39).
+add_test(NAME cli_plot_times_exact
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_plot_times.py $<TARGET_FILE:cesf>
+          ${CMAKE_SOURCE_DIR}/verification/shock-tubes/sod.toml ${CMAKE_BINARY_DIR}/test-plot-times 0.0333,0.1)
+set_tests_properties(cli_plot_times_exact PROPERTIES TIMEOUT 60)
+# The contained explosion (§5.4.2) at 56 x 32 x 32 (0.6 per cell, about 3 minutes): the run
+# reaches t = 4.43 with every state admissible and the ledger balanced (checked by the
+# run each step), and Figs. 16-18 and the measures (detonation speed, radial expansion,
+# y <-> z symmetry) are written (paper_figures/fig16-18-can.sh).
+add_test(NAME can_low_resolution_figures
+  COMMAND bash ${CMAKE_SOURCE_DIR}/paper_figures/fig16-18-can.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-can)
+set_tests_properties(can_low_resolution_figures PROPERTIES TIMEOUT 900)

@@ -16,11 +16,14 @@ discrepancy of the method would be 1e-2). Also checks the three-phase run's ledg
 (residual below 1e-13: round-off of the sums) and that the vacuum phase was there.
 """
 import json
+import os
 import subprocess
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "convergence"))
+from cesfverify.fields import Plotfile  # noqa: E402
 
 cesf, deck3, deck2, work, normal, bound = sys.argv[1:7]
 sets = []
@@ -35,37 +38,16 @@ def run(deck, out):
     subprocess.run([cesf, "run", deck, "--out", out, "-q"] + sets, check=True)
     with open(f"{out}/summary.json") as f:
         summary = json.load(f)
-    last = sorted(p for p in __import__("os").listdir(out) if p.startswith("plt") and p.endswith(".h5"))[-1]
+    last = sorted(p for p in os.listdir(out) if p.startswith("plt") and p.endswith(".h5"))[-1]
     return summary, f"{out}/{last}"
 
 
 def load(path):
-    """The level-0 fields of a plotfile as arrays over the domain (1D or 2D), and cell centres."""
-    h = h5py.File(path, "r")
-    names = [h.attrs[f"component_{i}"].decode() for i in range(h.attrs["num_components"])]
-    lev = h["level_0"]
-    data = lev["data:datatype=0"][()]
-    boxes = lev["boxes"][()]
-    dim = len(boxes[0]) // 2
-    dx = float(lev.attrs["dx"])
-    plo = h.attrs["prob_lo"] if "prob_lo" in h.attrs else None
-    lo = np.array([float(plo[d]) for d in range(dim)]) if plo is not None else np.zeros(dim)
-    hi = np.max([[b[dim + d] for d in range(dim)] for b in boxes], axis=0) + 1
-    out = {k: np.zeros(tuple(hi[::-1])) for k in names}
-    off = 0
-    for b in boxes:
-        blo = [b[d] for d in range(dim)]
-        bhi = [b[dim + d] for d in range(dim)]
-        shape = tuple(bhi[d] - blo[d] + 1 for d in reversed(range(dim)))
-        size = int(np.prod(shape))
-        sl = tuple(slice(blo[d], bhi[d] + 1) for d in reversed(range(dim)))
-        for k in names:
-            out[k][sl] = data[off:off + size].reshape(shape)
-            off += size
-    idx = np.indices(tuple(hi[::-1]))
-    centre = [lo[d] + (idx[dim - 1 - d] + 0.5) * dx for d in range(dim)]
-    proj = sum(n[d] * centre[d] for d in range(dim))
-    return out, proj, float(h.attrs["time"])
+    """The plotfile's fields, n . x at the cell centres, and its time."""
+    pf = Plotfile(path)
+    grids = np.meshgrid(*[pf.centres(d) for d in range(pf.dim)], indexing="ij")
+    proj = sum(n[d] * grids[d] for d in range(pf.dim))
+    return pf.data, proj, pf.time
 
 
 s3, p3 = run(deck3, f"{work}/three")

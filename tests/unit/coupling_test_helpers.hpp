@@ -26,6 +26,11 @@ struct CutCell1D {
         dt(dt_), dx(dx_) {}
   /// Eqs. (11)–(17) on the cells (outside them is the domain boundary: no deficits).
   void run() {
+    hybrid();
+    coupling::redistribute<1>(cells, NC, l1.view(), Uref.view(), dM.view(), fluid::URHO, {dx}, U1.view(), unplaced);
+  }
+  /// Eqs. (11), (13)–(15) alone: U^ref and the deficits.
+  void hybrid() {
     coupling::CutCellInputs<1> in;
     in.ncomp = NC;
     in.U0 = U0.view();
@@ -38,7 +43,6 @@ struct CutCell1D {
     in.dt = dt;
     in.dx = {dx};
     coupling::hybridUpdate<1>(cells, in, Uref.view(), dM.view());
-    coupling::redistribute<1>(cells, NC, l1.view(), Uref.view(), dM.view(), fluid::URHO, {dx}, U1.view(), unplaced);
   }
 };
 

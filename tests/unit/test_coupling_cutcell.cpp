@@ -24,6 +24,24 @@ constexpr int NC = fluid::kNumCons;
 using Problem1D = testing::CutCell1D;
 using testing::eulerState;
 
+/// Σ Λⁿ⁺¹ V Uⁿ⁺¹ (plus the unplaced deficits) = Σ Λⁿ V Uⁿ − (A F at the two ends) − Σ A^B F^B
+/// for every component, to a few n ε relative (n cells).
+void checkConservation(Problem1D& P, int n, int trial) {
+  for (int c = 0; c < NC; ++c) {
+    Real before = 0, after = 0, scale = 0;
+    forEachCell(P.cells, [&](int i, int, int) {
+      before += P.l0.view()(i, 0, 0) * P.dx * P.U0.view()(i, 0, 0, c);
+      after += P.l1.view()(i, 0, 0) * P.dx * P.U1.view()(i, 0, 0, c);
+      before -= P.AB.view()(i, 0, 0) * P.FB.view()(i, 0, 0, c);
+      scale += P.dx * std::fabs(P.U0.view()(i, 0, 0, c));
+    });
+    before -= P.A.view()(n, 0, 0) * P.F.view()(n, 0, 0, c) - P.A.view()(0, 0, 0) * P.F.view()(0, 0, 0, c);
+    after += P.unplaced[c];
+    INFO("trial " << trial << ", component " << c << ": " << before << " -> " << after);
+    CHECK(std::fabs(after - before) <= 64 * n * kEps * scale);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("cut cells: full cells give the plain conservative update", "[coupling]") {
@@ -127,20 +145,7 @@ TEST_CASE("cut cells: hybrid update and redistribution conserve to round-off", "
       for (int n = 0; n < NC; ++n) P.F.view()(i, 0, 0, n) = 0.1 * (r(gen) - 0.5);
     });
     P.run();
-    const int n = 16;
-    for (int c = 0; c < NC; ++c) {
-      Real before = 0, after = 0, scale = 0;
-      forEachCell(P.cells, [&](int i, int, int) {
-        before += P.l0.view()(i, 0, 0) * P.dx * P.U0.view()(i, 0, 0, c);
-        after += P.l1.view()(i, 0, 0) * P.dx * P.U1.view()(i, 0, 0, c);
-        before -= P.AB.view()(i, 0, 0) * P.FB.view()(i, 0, 0, c);
-        scale += P.dx * std::fabs(P.U0.view()(i, 0, 0, c));
-      });
-      before -= P.A.view()(n, 0, 0) * P.F.view()(n, 0, 0, c) - P.A.view()(0, 0, 0) * P.F.view()(0, 0, 0, c);
-      after += P.unplaced[c];
-      INFO("trial " << trial << ", component " << c << ": " << before << " -> " << after);
-      CHECK(std::fabs(after - before) <= 64 * n * kEps * scale);
-    }
+    checkConservation(P, 16, trial);
   }
 }
 
@@ -160,4 +165,69 @@ TEST_CASE("cut cells: a deficit is shared among the neighbours in proportion to 
   CHECK(U1(2, 0, 0, 0) - 2 == Approx(2 * 0.6 / 0.5).epsilon(8 * kEps));
   CHECK(U1(3, 0, 0, 0) - 3 == Approx(3 * 0.6 / 0.5).epsilon(8 * kEps));
   CHECK(U1(0, 0, 0, 0) == 0);
+}
+
+TEST_CASE("cut cells: a refusing cell's share goes to the other receivers, or stays with its donor",
+          "[coupling]") {
+  Problem1D P(5, 0.01, 0.1);
+  View dM = P.dM.view(), Ur = P.Uref.view(), l1 = P.l1.view();
+  FArray<1> accept(P.data, 1, 1.0);
+  // As above, with cell 3 refusing: W = 0.1 (1 + 0.5·2) = 0.2, shared by cells 1 and 2.
+  for (int i = 1; i <= 3; ++i) {
+    l1(i, 0, 0) = i == 2 ? 0.5 : 1.0;
+    Ur(i, 0, 0, 0) = i;
+  }
+  dM(2, 0, 0, 0) = 0.6;
+  accept.view()(3, 0, 0) = 0;
+  redistribute<1>(P.cells, NC, P.l1.view(), P.Uref.view(), P.dM.view(), 0, {P.dx}, P.U1.view(), nullptr,
+                  accept.view());
+  const ConstView U1 = P.U1.view();
+  CHECK(U1(1, 0, 0, 0) - 1 == Approx(1 * 0.6 / 0.2).epsilon(8 * kEps));
+  CHECK(U1(2, 0, 0, 0) - 2 == Approx(2 * 0.6 / 0.2).epsilon(8 * kEps));
+  CHECK(U1(3, 0, 0, 0) == 3);  // its U^ref, no share
+  // The whole deficit placed: Σ Λ V gain = 0.1 (1·3 + 0.5·6) = 0.6.
+  CHECK(P.dx * (l1(1, 0, 0) * (U1(1, 0, 0, 0) - 1) + l1(2, 0, 0) * (U1(2, 0, 0, 0) - 2)) ==
+        Approx(0.6).epsilon(8 * kEps));
+  // Every receiver refusing: the donor keeps its deficit, U = U^ref + δM/(Λ V).
+  accept.view()(1, 0, 0) = accept.view()(2, 0, 0) = 0;
+  Real unplaced[NC] = {};
+  redistribute<1>(P.cells, NC, P.l1.view(), P.Uref.view(), P.dM.view(), 0, {P.dx}, P.U1.view(), unplaced,
+                  accept.view());
+  CHECK(U1(2, 0, 0, 0) == Approx(2 + 0.6 / (0.5 * 0.1)).epsilon(8 * kEps));
+  CHECK(U1(1, 0, 0, 0) == 1);
+  CHECK(U1(3, 0, 0, 0) == 3);
+  CHECK(unplaced[0] == 0);
+  // A donor the phase has left (Λⁿ⁺¹ = 0) with no receiver: unplaced, as without a mask.
+  l1(2, 0, 0) = 0;
+  redistribute<1>(P.cells, NC, P.l1.view(), P.Uref.view(), P.dM.view(), 0, {P.dx}, P.U1.view(), unplaced,
+                  accept.view());
+  CHECK(unplaced[0] == 0.6);
+}
+
+TEST_CASE("cut cells: masked redistribution conserves to round-off on arbitrary data", "[coupling]") {
+  // The conservation test above with random refusals (never all of a neighbourhood with
+  // Λⁿ⁺¹ = 0 at the donor, which is then unplaced and counted).
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<Real> r(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Problem1D P(16, 0.02, 0.1);
+    FArray<1> accept(P.data, 1, 1.0);
+    forEachCell(P.cells, [&](int i, int, int) {
+      const Real q = r(gen);
+      P.l0.view()(i, 0, 0) = q < 0.1 ? 1e-7 : r(gen);
+      P.l1.view()(i, 0, 0) = q > 0.9 ? 0.0 : (q < 0.2 ? 1e-7 : r(gen));
+      P.U0.view()(i, 0, 0, 0) = 0.5 + r(gen);
+      for (int n = 1; n < NC; ++n) P.U0.view()(i, 0, 0, n) = r(gen) - 0.5;
+      accept.view()(i, 0, 0) = r(gen) < 0.4 ? 0 : 1;
+    });
+    forEachCell(P.faces, [&](int i, int, int) {
+      P.A.view()(i, 0, 0) = P.dt * r(gen);
+      for (int n = 0; n < NC; ++n) P.F.view()(i, 0, 0, n) = 0.1 * (r(gen) - 0.5);
+    });
+    P.hybrid();
+    redistribute<1>(P.cells, NC, P.l1.view(), P.Uref.view(), P.dM.view(), fluid::URHO, {P.dx}, P.U1.view(),
+                    P.unplaced, accept.view());
+    // The same round-off bound as without the mask.
+    checkConservation(P, 16, trial);
+  }
 }

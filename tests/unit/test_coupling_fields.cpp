@@ -77,9 +77,10 @@ TEST_CASE("coupled fields: the interface velocity is extended into vacuum (§5.3
 }
 
 TEST_CASE("coupled fields: a missing F^B is the mean of the neighbours' (§6.2.2)", "[coupling]") {
-  const Box<2> cells(IntVect<2>::zero(), IntVect<2>::uniform(4));
-  FArray<2> AB(grow(cells, 1), 1, 0.0), has(grow(cells, 1), 1, 0.0), FB(grow(cells, 1), 2, 0.0);
-  // F^B computed in (1, 1) and (2, 2); (2, 1) has A^B but no F^B; (4, 4) has A^B and no neighbour.
+  const Box<2> cells(IntVect<2>::zero(), IntVect<2>::uniform(7));
+  FArray<2> AB(grow(cells, 2), 1, 0.0), has(grow(cells, 2), 1, 0.0), FB(grow(cells, 2), 2, 0.0);
+  // F^B computed in (1, 1) and (2, 2); (2, 1) has A^B but no F^B (both within its 3^D
+  // neighbours); (4, 4) has A^B and only (2, 2) within its 5^D ones; (7, 7) none within 2.
   for (auto [i, j, v] : {std::tuple{1, 1, 1.0}, std::tuple{2, 2, 3.0}}) {
     has.view()(i, j, 0) = 1;
     AB.view()(i, j, 0) = 0.1;
@@ -88,10 +89,15 @@ TEST_CASE("coupled fields: a missing F^B is the mean of the neighbours' (§6.2.2
   }
   AB.view()(2, 1, 0) = 0.05;
   AB.view()(4, 4, 0) = 0.05;
+  AB.view()(7, 7, 0) = 0.05;
   const long unresolved = estimateMissingBoundaryFlux<2>(cells, 2, AB.view(), has.view(), FB.view());
   CHECK(unresolved == 1);
   CHECK(FB.view()(2, 1, 0, 0) == 2.0);
   CHECK(FB.view()(2, 1, 0, 1) == -2.0);
   CHECK(has.view()(2, 1, 0) == 2);
-  CHECK(has.view()(4, 4, 0) == 0);
+  // The 5^D ring only where the 3^D has nothing (the estimate of (2, 1) is not used: it
+  // is an estimate, not a computed F^B).
+  CHECK(FB.view()(4, 4, 0, 0) == 3.0);
+  CHECK(has.view()(4, 4, 0) == 2);
+  CHECK(has.view()(7, 7, 0) == 0);
 }
