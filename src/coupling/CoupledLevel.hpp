@@ -116,6 +116,18 @@ class MaterialPhase {
   /// sides). It closes the apertures of a cell the phase fills at both times whose faces
   /// do not close (eq. 42's mean next to a cut cell): a uniform state then stays uniform.
   virtual void ownFlux(int l, int i, int j, int k, const materials::Vec3& n, Real* F) const = 0;
+  /// Per-component weights of the redistribution (eqs. 16–17) on the cells of `region`
+  /// from U^ref, into w (nComp components); false: the mass weighting ρ^ref of every
+  /// component (a solid). A fluid weighs its energy by the thermal energy density
+  /// ρ𝓔 = ρE − ρQ − ½|ρv|²/ρ (floored at 1e-12 ρE): a cold gas then gives up or takes a
+  /// deficit's mass and chemical energy but almost none of its total energy, which the hot
+  /// neighbours take — a cold explosive next to a detonation front stays admissible.
+  virtual bool redistributionWeights(const Box<D>& region, ConstView Uref, View w) const {
+    (void)region;
+    (void)Uref;
+    (void)w;
+    return false;
+  }
   /// The Cauchy stress of a cell's state (a fluid's −P I).
   virtual Mat3 stress(int l, int i, int j, int k) const = 0;
   /// The modulus M of the fractions' eq. (26) at a cell's state: a fluid's isentropic

@@ -635,6 +635,12 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     Uref.exchange();
     deficit.exchange();
     std::vector<std::vector<Real>> lostByBox;
+    // Per-component weights where the phase has them (a fluid's energy by its thermal
+    // energy), on the cells and the two ghost layers the gather reads.
+    LevelData<D> weights(layout_, nc, 2);
+    bool ownWeights = false;
+    for (int l = 0; l < frac_.numLocal(); ++l)
+      ownWeights = m->redistributionWeights(weights[l].box(), Uref[l].constView(), weights[l].view()) || ownWeights;
     auto redistributeAll = [&](const LevelData<D>* accept) {
       lostByBox.clear();
       hydro::collectively([&] {
@@ -642,7 +648,8 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
           std::vector<Real> lost(nc, 0.0);
           redistribute<D>(U.validBox(l), nc, componentView(frac_[l].constView(), a), Uref[l].constView(),
                           deficit[l].constView(), 0, dx, U[l].view(), lost.data(),
-                          accept ? (*accept)[l].constView() : ConstView());
+                          accept ? (*accept)[l].constView() : ConstView(),
+                          ownWeights ? weights[l].constView() : ConstView());
           lostByBox.push_back(std::move(lost));
         }
       });

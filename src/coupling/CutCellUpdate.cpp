@@ -35,21 +35,26 @@ void hybridUpdate(const Box<D>& cells, const CutCellInputs<D>& in, View Uref, Vi
 
 template <int D>
 void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Uref, ConstView deficit, int rhoComp,
-                  const std::array<Real, D>& dx, View U1, Real* unplaced, ConstView accept) {
+                  const std::array<Real, D>& dx, View U1, Real* unplaced, ConstView accept, ConstView weights) {
   Real V = 1;
   for (int d = 0; d < D; ++d) V *= dx[d];
-  const bool masked = accept.p != nullptr;
-  auto weight = [&](int i, int j, int k) {
-    return frac1(i, j, k) > 0 && (!masked || accept(i, j, k) > 0) ? Uref(i, j, k, rhoComp) : Real(0);
+  const bool masked = accept.p != nullptr, own = weights.p != nullptr;
+  const int nw = own ? ncomp : 1;
+  auto weight = [&](int i, int j, int k, int n) {
+    if (!(frac1(i, j, k) > 0) || (masked && !(accept(i, j, k) > 0))) return Real(0);
+    return own ? weights(i, j, k, n) : Uref(i, j, k, rhoComp);
   };
-  // Step 1. W of eq. (17) on the cells grown by 1 (the neighbours whose deficits are gathered).
+  // Step 1. W of eq. (17) on the cells grown by 1 (the neighbours whose deficits are
+  // gathered), per component when the components have weights of their own.
   const Box<D> g1 = grow(cells, 1);
-  FArray<D> W(g1, 1, 0.0);
+  FArray<D> W(g1, nw, 0.0);
   const View w = W.view();
   forEachCell(g1, [&](int i, int j, int k) {
-    Real s = 0;
-    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) { s += frac1(a, b, c) * V * weight(a, b, c); });
-    w(i, j, k) = s;
+    for (int n = 0; n < nw; ++n) {
+      Real s = 0;
+      forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) { s += frac1(a, b, c) * V * weight(a, b, c, n); });
+      w(i, j, k, n) = s;
+    }
   });
   if (unplaced)
     for (int n = 0; n < ncomp; ++n) unplaced[n] = 0;
@@ -65,31 +70,33 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
   });
   // Step 2. Eq. (16) as a gather: each cell takes w_c δM_l / W_l from every neighbour l.
   forEachCell(cells, [&](int i, int j, int k) {
-    const Real wc = weight(i, j, k);
-    for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) = Uref(i, j, k, n);
-    if (!(w(i, j, k) > 0)) {
-      if (masked && frac1(i, j, k) > 0) {
-        // Every neighbour refuses: the cell keeps its deficit, which makes its state the
-        // conservative update's (U^ref + δM/(Λⁿ⁺¹V), eqs. 14–15).
-        for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) += deficit(i, j, k, n) / (frac1(i, j, k) * V);
-      } else if (unplaced) {
-        for (int n = 0; n < ncomp; ++n) unplaced[n] += deficit(i, j, k, n);
+    for (int n = 0; n < ncomp; ++n) {
+      const int q = own ? n : 0;
+      U1(i, j, k, n) = Uref(i, j, k, n);
+      if (!(w(i, j, k, q) > 0)) {
+        if (masked && frac1(i, j, k) > 0) {
+          // Every neighbour refuses: the cell keeps its deficit, which makes its state the
+          // conservative update's (U^ref + δM/(Λⁿ⁺¹V), eqs. 14–15).
+          U1(i, j, k, n) += deficit(i, j, k, n) / (frac1(i, j, k) * V);
+        } else if (unplaced) {
+          unplaced[n] += deficit(i, j, k, n);
+        }
       }
+      const Real wc = weight(i, j, k, q);
+      if (!(wc > 0)) continue;
+      forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) {
+        const Real Wl = w(a, b, c, q);
+        if (!(Wl > 0) || hv(a, b, c) == 0) return;
+        U1(i, j, k, n) += wc / Wl * deficit(a, b, c, n);
+      });
     }
-    if (!(wc > 0)) return;
-    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) {
-      const Real Wl = w(a, b, c);
-      if (!(Wl > 0) || hv(a, b, c) == 0) return;
-      const Real s = wc / Wl;
-      for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) += s * deficit(a, b, c, n);
-    });
   });
 }
 
 #define CESF_INSTANTIATE_CUTCELL(D)                                                                      \
   template void hybridUpdate<D>(const Box<D>&, const CutCellInputs<D>&, View, View);                   \
   template void redistribute<D>(const Box<D>&, int, ConstView, ConstView, ConstView, int,               \
-                                const std::array<Real, D>&, View, Real*, ConstView);
+                                const std::array<Real, D>&, View, Real*, ConstView, ConstView);
 CESF_INSTANTIATE_CUTCELL(1)
 CESF_INSTANTIATE_CUTCELL(2)
 CESF_INSTANTIATE_CUTCELL(3)

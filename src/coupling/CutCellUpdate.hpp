@@ -75,8 +75,14 @@ void hybridUpdate(const Box<D>& cells, const CutCellInputs<D>& in, View Uref, Vi
 /// whole to its receivers or stays. The coupled step uses it for a second pass where the
 /// first left a state inadmissible (a cold gas ahead of a strong shock receiving a share
 /// of shocked material's negative deficit: its tiny internal energy went below 0).
+///
+/// `weights` (optional, ncomp components, read on `cells` grown by 2): each component's
+/// own weight w_n in place of ρ^ref, with W_n of eq. (17) per component; each component is
+/// conserved on its own as before. A fluid weighs its energy by the receivers' thermal
+/// energy (MaterialPhase::redistributionWeights).
 template <int D>
 void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Uref, ConstView deficit, int rhoComp,
-                  const std::array<Real, D>& dx, View U1, Real* unplaced = nullptr, ConstView accept = ConstView());
+                  const std::array<Real, D>& dx, View U1, Real* unplaced = nullptr, ConstView accept = ConstView(),
+                  ConstView weights = ConstView());
 
 }  // namespace cesf::coupling

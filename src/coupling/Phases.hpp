@@ -228,6 +228,27 @@ class PhysicsPhase final : public MaterialPhase<D> {
     }
   }
 
+  bool redistributionWeights(const Box<D>& region, ConstView Uref, View w) const override {
+    if constexpr (kSolid) {
+      (void)region;
+      (void)Uref;
+      (void)w;
+      return false;
+    } else {
+      forEachCell(region, [&](int i, int j, int k) {
+        const Real rho = Uref(i, j, k, fluid::URHO);
+        for (int c = 0; c < NC; ++c) w(i, j, k, c) = rho;
+        const Real m2 = Uref(i, j, k, fluid::UMX) * Uref(i, j, k, fluid::UMX) +
+                        Uref(i, j, k, fluid::UMY) * Uref(i, j, k, fluid::UMY) +
+                        Uref(i, j, k, fluid::UMZ) * Uref(i, j, k, fluid::UMZ);
+        const Real rhoE = Uref(i, j, k, fluid::UENER);
+        const Real thermal = rho > 0 ? rhoE - Uref(i, j, k, fluid::URHOQ) - 0.5 * m2 / rho : Real(0);
+        w(i, j, k, fluid::UENER) = std::max(thermal, Real(1e-12) * std::fabs(rhoE));
+      });
+      return true;
+    }
+  }
+
   bool admissible(ConstView u, int i, int j, int k) const override {
     if (!(u(i, j, k, 0) > 0)) return false;
     if constexpr (kSolid) {

@@ -231,3 +231,35 @@ TEST_CASE("cut cells: masked redistribution conserves to round-off on arbitrary 
     checkConservation(P, 16, trial);
   }
 }
+
+TEST_CASE("cut cells: components with weights of their own are shared by them, each conserved", "[coupling]") {
+  Problem1D P(5, 0.01, 0.1);
+  View dM = P.dM.view(), Ur = P.Uref.view(), l1 = P.l1.view();
+  FArray<1> weights(P.data, NC, 0.0);
+  // Cells 1, 2, 3 receive cell 2's deficit of mass (ρ^ref 1, 2, 3, as above) and of energy,
+  // the energy by weights 10, 0, 30 (a fluid's thermal energy: cell 2 cold).
+  for (int i = 1; i <= 3; ++i) {
+    l1(i, 0, 0) = i == 2 ? 0.5 : 1.0;
+    Ur(i, 0, 0, 0) = i;
+    for (int n = 0; n < NC; ++n) weights.view()(i, 0, 0, n) = i;
+    weights.view()(i, 0, 0, fluid::UENER) = i == 2 ? 0 : 10 * i;
+  }
+  dM(2, 0, 0, 0) = 0.6;
+  dM(2, 0, 0, fluid::UENER) = -0.8;
+  redistribute<1>(P.cells, NC, P.l1.view(), P.Uref.view(), P.dM.view(), 0, {P.dx}, P.U1.view(), P.unplaced,
+                  ConstView(), weights.view());
+  const ConstView U1 = P.U1.view();
+  // Mass as with ρ^ref weights: W = 0.5, cell i gains ρ_i δM/W.
+  CHECK(U1(1, 0, 0, 0) - 1 == Approx(1 * 0.6 / 0.5).epsilon(8 * kEps));
+  CHECK(U1(3, 0, 0, 0) - 3 == Approx(3 * 0.6 / 0.5).epsilon(8 * kEps));
+  // Energy: W_E = 0.1 (10 + 0.5 · 0 + 30) = 4; cell 2 takes none.
+  CHECK(U1(1, 0, 0, fluid::UENER) == Approx(10 * -0.8 / 4).epsilon(8 * kEps));
+  CHECK(U1(2, 0, 0, fluid::UENER) == 0);
+  CHECK(U1(3, 0, 0, fluid::UENER) == Approx(30 * -0.8 / 4).epsilon(8 * kEps));
+  // Each component placed whole: Σ Λ V gain = δM.
+  for (int n : {0, static_cast<int>(fluid::UENER)}) {
+    Real gain = 0;
+    for (int i = 1; i <= 3; ++i) gain += l1(i, 0, 0) * P.dx * (U1(i, 0, 0, n) - (n == 0 ? Ur(i, 0, 0, 0) : 0));
+    CHECK(gain == Approx(dM(2, 0, 0, n)).epsilon(16 * kEps));
+  }
+}
