@@ -174,6 +174,12 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
                                    : std::make_unique<setup::Csg>(setup::Csg::Op::Difference, std::move(parts));
     }
   std::vector<Real> a(NP);
+  std::vector<std::vector<Real>> absentOf(NP);  // each material phase's absent state
+  for (int ph = 0; ph < NP; ++ph)
+    if (coupling::MaterialPhase<D>* m = level.material(ph)) {
+      absentOf[ph].resize(m->nComp());
+      m->absentConserved(absentOf[ph].data());
+    }
   for (int l = 0; l < level.fractions().numLocal(); ++l) {
     const View L = level.fractions()[l].view();
     forEachCell(level.fractions().validBox(l), [&](int i, int j, int k) {
@@ -211,8 +217,8 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
       for (int ph = 0; ph < NP; ++ph) {
         coupling::MaterialPhase<D>* m = level.material(ph);
         if (!m) continue;
-        std::vector<Real> absent(m->nComp()), u0 = place[ph].U;
-        m->absentConserved(absent.data());
+        const std::vector<Real>& absent = absentOf[ph];
+        std::vector<Real> u0 = place[ph].U;
         for (const detail::PhaseRegion& reg : place[ph].regions) {
           const Real f = reg.shape->exactFraction(plo, phi, D);
           for (int c = 0; c < m->nComp(); ++c) u0[c] = (1 - f) * u0[c] + f * reg.U[c];

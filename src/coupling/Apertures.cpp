@@ -116,6 +116,15 @@ Real cellEstimate(const ApertureInputs<D>& in, int i, int j, int k, int d, int s
   return cellFaceAperture<D>(p0, p1, d, side, h);
 }
 
+/// Δt × the area of a face normal to d: the aperture of an open face (eq. 6).
+template <int D>
+Real fullAperture(int d, Real dt, const std::array<Real, D>& dx) {
+  Real area = 1;
+  for (int e = 0; e < D; ++e)
+    if (e != d) area *= dx[e];
+  return dt * area;
+}
+
 }  // namespace
 
 template <int D>
@@ -124,10 +133,7 @@ void spaceTimeApertures(const Box<D>& cells, const ApertureInputs<D>& in, const 
   RVec<D> h;
   for (int e = 0; e < D; ++e) h[e] = in.dx[e];
   for (int d = 0; d < D; ++d) {
-    Real area = 1;
-    for (int e = 0; e < D; ++e)
-      if (e != d) area *= in.dx[e];
-    const Real full = in.dt * area;
+    const Real full = fullAperture<D>(d, in.dt, in.dx);
     // Eq. (42): the mean of the estimates of the face's two cells; 0 on a face the phase
     // cannot cross because one side is empty all step.
     forEachCell(surroundingNodes(cells, d), [&](int i, int j, int k) {
@@ -169,10 +175,7 @@ long renormalizeApertures(const Box<D>& cells, const std::vector<std::array<View
                           const std::array<Real, D>& dx) {
   long scaled = 0;
   for (int d = 0; d < D; ++d) {
-    Real area = 1;
-    for (int e = 0; e < D; ++e)
-      if (e != d) area *= dx[e];
-    const Real full = dt * area;
+    const Real full = fullAperture<D>(d, dt, dx);
     forEachCell(surroundingNodes(cells, d), [&](int i, int j, int k) {
       Real s = 0;
       for (const auto& a : A) s += a[d](i, j, k);

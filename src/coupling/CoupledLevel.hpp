@@ -116,17 +116,19 @@ class MaterialPhase {
   /// sides). It closes the apertures of a cell the phase fills at both times whose faces
   /// do not close (eq. 42's mean next to a cut cell): a uniform state then stays uniform.
   virtual void ownFlux(int l, int i, int j, int k, const materials::Vec3& n, Real* F) const = 0;
-  /// Per-component weights of the redistribution (eqs. 16–17) on the cells of `region`
-  /// from U^ref, into w (nComp components); false: the mass weighting ρ^ref of every
-  /// component (a solid). A fluid weighs its energy by the thermal energy density
-  /// ρ𝓔 = ρE − ρQ − ½|ρv|²/ρ (floored at 1e-12 ρE): a cold gas then gives up or takes a
-  /// deficit's mass and chemical energy but almost none of its total energy, which the hot
-  /// neighbours take — a cold explosive next to a detonation front stays admissible.
-  virtual bool redistributionWeights(const Box<D>& region, ConstView Uref, View w) const {
+  /// Whether the redistribution (eqs. 16–17) weighs the phase's components apart
+  /// (redistributionWeights); false: the mass weighting ρ^ref of every component (a solid).
+  virtual bool weighsComponents() const { return false; }
+  /// Per-component weights of the redistribution on the cells of `region` from U^ref,
+  /// into w (nComp components), where weighsComponents(). A fluid weighs its energy by
+  /// the thermal energy density ρ𝓔 = ρE − ρQ − ½|ρv|²/ρ (floored at 1e-12 ρE): a cold gas
+  /// then gives up or takes a deficit's mass and chemical energy but almost none of its
+  /// total energy, which the hot neighbours take — a cold explosive next to a detonation
+  /// front stays admissible.
+  virtual void redistributionWeights(const Box<D>& region, ConstView Uref, View w) const {
     (void)region;
     (void)Uref;
     (void)w;
-    return false;
   }
   /// The Cauchy stress of a cell's state (a fluid's −P I).
   virtual Mat3 stress(int l, int i, int j, int k) const = 0;
@@ -253,8 +255,10 @@ class CoupledLevel {
   /// times, takes its own state's flux through ñ; the others are left to the neighbours'
   /// mean (Step 5c). Collective (exchanges F^B and its flags).
   template <class Apertures, class Planes>
-  void closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1, const LevelData<D>& frac0,
-                      Real dt);
+  void closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1, const LevelData<D>& frac0);
+  /// Which of VofAdvection::Planes::planes describes phase a: with two phases only phase
+  /// 0 is reconstructed (phase 1's planes are its negation), with more every phase.
+  int planeSet(int a) const { return numPhases() == 2 ? 0 : a; }
 
   const BoxLayout<D>& layout_;
   std::vector<CoupledPhase<D>> phases_;

@@ -175,7 +175,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
     // The outward plane normal of phase a (N = 2: phase 0's planes, negated for phase 1).
     auto planeNormal = [&](int a, int i, int j, int k) {
       materials::Vec3 n = materials::Vec3::Zero();
-      const int q = N == 2 ? 0 : a;
+      const int q = planeSet(a);
       const Real sg = N == 2 && a == 1 ? -1 : 1;
       for (int d = 0; d < D; ++d) n(d) = sg * P[q](i, j, k, d);
       return n;
@@ -292,14 +292,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   oneBC_.fill(hasStar_);
   spreads_.exchange();
   oneBC_.fill(spreads_);
-  for (int a = 0; a < N; ++a)
-    if (phases_[a].material) {
-      // Neighbours' F^B for the estimate of §6.2.2; none beyond the physical boundaries
-      // (hasFB stays 0 in those ghosts: an F^B there would be a mirror image's, and F^B's
-      // ghosts are not filled by the boundary conditions).
-      fB_[a].exchange();
-      hasFB_[a].exchange();
-    }
+  // (F^B and its flags get their ghosts in closeApertures, after the cells it adds.)
 }
 
 template <int D>
@@ -359,7 +352,7 @@ Real CoupledLevel<D>::stableDt(Real cfl) {
 template <int D>
 template <class Apertures, class Planes>
 void CoupledLevel<D>::closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1,
-                                     const LevelData<D>& frac0, Real dt) {
+                                     const LevelData<D>& frac0) {
   const int N = numPhases();
   hydro::collectively([&] {
   for (int a = 0; a < N; ++a) {
@@ -369,7 +362,7 @@ void CoupledLevel<D>::closeApertures(const Apertures& aps, const Planes& planes0
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const ConstView ab = aps[a][l].AB.view(), nt = aps[a][l].nT.view();
       const ConstView L0 = frac0[l].constView(), L1 = frac_[l].constView();
-      const ConstView p0 = planes0[l].planes[N == 2 ? 0 : a].constView(), p1 = planes1[l].planes[N == 2 ? 0 : a].constView();
+      const ConstView p0 = planes0[l].planes[planeSet(a)].constView(), p1 = planes1[l].planes[planeSet(a)].constView();
       auto plane = [&](ConstView p, int i, int j, int k) {
         bool any = false;
         for (int d = 0; d < D; ++d) any = any || p(i, j, k, d) != 0;
@@ -391,16 +384,17 @@ void CoupledLevel<D>::closeApertures(const Apertures& aps, const Planes& planes0
         constexpr Real kSliver = 1e-3;
         const bool full = L0(i, j, k, a) + L1(i, j, k, a) >= 1 && !plane(p0, i, j, k) && !plane(p1, i, j, k);
         const bool nearlyFull = L0(i, j, k, a) >= 1 - kSliver && L1(i, j, k, a) >= 1 - kSliver;
-        if (full || nearlyFull) {
-          m->ownFlux(l, i, j, k, n, F);
-          for (int c = 0; c < nc; ++c) fv(i, j, k, c) = F[c];
-          hv(i, j, k) = 3;  // not an interface's F^B: not averaged by the neighbours' estimates
-          return;
-        }
+        if (!full && !nearlyFull) return;
+        m->ownFlux(l, i, j, k, n, F);
+        for (int c = 0; c < nc; ++c) fv(i, j, k, c) = F[c];
+        hv(i, j, k) = 3;  // not an interface's F^B: not averaged by the neighbours' estimates
       });
     }
   }
   });
+  // Neighbours' F^B for the estimate of §6.2.2; none beyond the physical boundaries
+  // (hasFB stays 0 in those ghosts: an F^B there would be a mirror image's, and F^B's
+  // ghosts are not filled by the boundary conditions).
   for (int a = 0; a < N; ++a)
     if (phases_[a].material) {
       fB_[a].exchange();
@@ -467,12 +461,13 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     hydro::collectively([&] {
       for (int l = 0; l < frac_.numLocal(); ++l) {
         const View M = moduli[l].view();
-        forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
-          for (int a = 0; a < N; ++a) {
-            const MaterialPhase<D>* m = phases_[a].material.get();
-            M(i, j, k, a) = !m ? Real(0) : (int(cls_[a][l].constView()(i, j, k)) != kAbsent ? m->modulus(l, i, j, k) : Real(1));
-          }
-        });
+        for (int a = 0; a < N; ++a) {
+          const MaterialPhase<D>* m = phases_[a].material.get();
+          const ConstView cl = cls_[a][l].constView();
+          forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
+            M(i, j, k, a) = !m ? Real(0) : (int(cl(i, j, k)) != kAbsent ? m->modulus(l, i, j, k) : Real(1));
+          });
+        }
       }
     });
   }
@@ -505,7 +500,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         neg0 = detail::negatedPlanes(planes0[l].planes[0]);
         neg1 = detail::negatedPlanes(planes1[l].planes[0]);
       }
-      const int q = N == 2 ? 0 : a;
+      const int q = planeSet(a);
       ApertureInputs<D> ai;
       ai.planes0 = N == 2 && a == 1 ? neg0.view() : planes0[l].planes[q].view();
       ai.planes1 = N == 2 && a == 1 ? neg1.view() : planes1[l].planes[q].view();
@@ -533,7 +528,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     }
 
   // Step 5b. F^B where A^B ≠ 0 and the tⁿ interface problems gave none (§6.2.2).
-  closeApertures(aps, planes0, planes1, frac0, dt);
+  closeApertures(aps, planes0, planes1, frac0);
 
   // Steps 5c–7 for each material phase.
   for (int a = 0; a < N; ++a) {
@@ -637,10 +632,13 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     std::vector<std::vector<Real>> lostByBox;
     // Per-component weights where the phase has them (a fluid's energy by its thermal
     // energy), on the cells and the two ghost layers the gather reads.
-    LevelData<D> weights(layout_, nc, 2);
-    bool ownWeights = false;
-    for (int l = 0; l < frac_.numLocal(); ++l)
-      ownWeights = m->redistributionWeights(weights[l].box(), Uref[l].constView(), weights[l].view()) || ownWeights;
+    const bool ownWeights = m->weighsComponents();
+    LevelData<D> weights;
+    if (ownWeights) {
+      weights = LevelData<D>(layout_, nc, 2);
+      for (int l = 0; l < frac_.numLocal(); ++l)
+        m->redistributionWeights(weights[l].box(), Uref[l].constView(), weights[l].view());
+    }
     auto redistributeAll = [&](const LevelData<D>* accept) {
       lostByBox.clear();
       hydro::collectively([&] {

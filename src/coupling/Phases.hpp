@@ -228,12 +228,13 @@ class PhysicsPhase final : public MaterialPhase<D> {
     }
   }
 
-  bool redistributionWeights(const Box<D>& region, ConstView Uref, View w) const override {
+  bool weighsComponents() const override { return !kSolid; }
+
+  void redistributionWeights(const Box<D>& region, ConstView Uref, View w) const override {
     if constexpr (kSolid) {
       (void)region;
       (void)Uref;
       (void)w;
-      return false;
     } else {
       forEachCell(region, [&](int i, int j, int k) {
         const Real rho = Uref(i, j, k, fluid::URHO);
@@ -245,7 +246,6 @@ class PhysicsPhase final : public MaterialPhase<D> {
         const Real thermal = rho > 0 ? rhoE - Uref(i, j, k, fluid::URHOQ) - 0.5 * m2 / rho : Real(0);
         w(i, j, k, fluid::UENER) = std::max(thermal, Real(1e-12) * std::fabs(rhoE));
       });
-      return true;
     }
   }
 
