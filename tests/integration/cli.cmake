@@ -68,6 +68,22 @@ cesf_run_outputs_test(cli_solid_run_outputs test-runs-solid
 # box boundaries.
 cesf_run_outputs_test(cli_coupled_run_outputs test-runs-coupled
   -DDECK=${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled.toml -DCELLS=[100] -DTEND=5.0)
+# Rank and layout invariance of the coupled step in 2D and 3D: bitwise the same on one
+# rank with 32- and 8-cell boxes and on two ranks with 16-cell boxes. The oblique
+# interfaces of Tables II and III at 30° (interfaces, apertures and redistribution across
+# box and rank boundaries), 49 and 42 steps; the triple junction, three phases in a cell,
+# to t = 15 (285 steps); the contained explosion at 56 x 32 x 32 for its first nine steps
+# (three phases, the detonation reaching the copper).
+cesf_run_outputs_test(cli_coupled_30deg_run_outputs test-runs-coupled-30deg
+  -DDECK=${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-30deg.toml -DCELLS=[60,60] -DTEND=10.0)
+cesf_run_outputs_test(cli_coupled_table3_30deg_run_outputs test-runs-coupled-t3-30deg
+  -DDECK=${CMAKE_SOURCE_DIR}/verification/solid-vacuum/table3-coupled-30deg.toml -DCELLS=[75,60] -DTEND=10.0)
+cesf_run_outputs_test(cli_triple_junction_run_outputs test-runs-triple-junction
+  -DDECK=${CMAKE_SOURCE_DIR}/verification/three-phase/triple-junction.toml -DCELLS=[40,40] -DTEND=15.0
+  "-DSETS=grid.max_box_size=32")
+cesf_run_outputs_test(cli_can_run_outputs test-runs-can
+  -DDECK=${CMAKE_SOURCE_DIR}/verification/contained-explosion/can-quarter.toml -DCELLS=[56,32,32] -DTEND=0.5
+  "-DSETS=output.plot_times=[]")
 
 # Mirror invariance of the coupled run: Table II (inert) with the copper on the left and,
 # mirrored, on the right gives mirror images. Not bitwise (the frames of eq. 123 for ±x,

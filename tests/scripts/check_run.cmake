@@ -1,7 +1,8 @@
 # A small 2D run of the default scene, on one rank with 32-cell boxes, on one rank
 # with 8-cell boxes, and on two ranks; then compare_runs.py checks the outputs and
 # that the final values agree bit for bit across box sizes and rank counts.
-# -DDECK=... -DCELLS=[n,n] -DTEND=t run another 2D deck the same way.
+# -DDECK=... -DCELLS=[n,n] -DTEND=t run another deck the same way; -DSETS="key=value|..."
+# adds further --set overrides (separated by '|', since ';' would split the argument).
 if(DEFINED DECK)
   set(deck ${DECK})
 else()
@@ -14,6 +15,12 @@ if(NOT DEFINED TEND)
   set(TEND 0.25)
 endif()
 set(common --set grid.cells=${CELLS} --set run.t_end=${TEND} --set output.plot_interval=0 -q)
+if(DEFINED SETS)
+  string(REPLACE "|" ";" sets "${SETS}")
+  foreach(kv ${sets})
+    list(APPEND common --set ${kv})
+  endforeach()
+endif()
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${CESF} run ${deck} ${common} --out ${WORK}/serial RESULT_VARIABLE rc1)
 execute_process(COMMAND ${CESF} run ${deck} ${common} --set grid.max_box_size=8 --out ${WORK}/boxes8 RESULT_VARIABLE rc2)

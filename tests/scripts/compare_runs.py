@@ -4,7 +4,7 @@
 Usage: compare_runs.py RUN_DIR [RUN_DIR ...]
 The first folder is the reference. For each folder: deck.resolved.toml, run.log and
 summary.json exist and the summary has every field; the first and last plotfiles
-and line-outs exist. The final plotfile's cell values (reassembled on the whole
+exist, and the line-outs if the deck asks for them. The final plotfile's cell values (reassembled on the whole
 domain from its boxes, whatever the layout) must equal the reference's bit for bit.
 """
 import json
@@ -51,7 +51,12 @@ def check_folder(d):
     plots = [f for f in s["files"] if f.endswith(".h5")]
     lines = [f for f in s["files"] if f.endswith(".csv")]
     assert len(plots) >= 2, f"{d}: expected initial and final plotfiles, got {plots}"
-    assert len(lines) >= 2, f"{d}: expected initial and final line-outs, got {lines}"
+    with open(os.path.join(d, "deck.resolved.toml")) as f:
+        has_lineout = any(l.startswith("lineout_start") for l in f)
+    if has_lineout:  # a deck without output.lineout_start writes none
+        assert len(lines) >= 2, f"{d}: expected initial and final line-outs, got {lines}"
+    else:
+        assert not lines, f"{d}: line-outs {lines} written without output.lineout_start"
     for f in s["files"]:
         assert os.path.isfile(os.path.join(d, f)), f"{d}: {f} listed but missing"
     leftovers = [f for f in os.listdir(d) if ".tmp" in f]
