@@ -180,6 +180,13 @@ add_test(NAME coupled_spectator_phase_2d
           ${CMAKE_SOURCE_DIR}/verification/solid-fluid/table2-inert-coupled-30deg.toml ${CMAKE_BINARY_DIR}/test-spectator-2d
           0.8660254037844386,0.5,0 120 --set grid.cells=[60,60])
 set_tests_properties(coupled_spectator_phase_2d PROPERTIES TIMEOUT 120)
+# The copper ring (three phases, explosive inside, vacuum outside, ignited at the centre):
+# its expansion does not depend on the angle to the grid beyond the discretization error,
+# which converges (check_ring.py; 80 x 80 and 160 x 160, about a minute).
+add_test(NAME coupled_copper_ring_orientation
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_ring.py $<TARGET_FILE:cesf>
+          ${CMAKE_SOURCE_DIR}/verification/three-phase/copper-ring.toml ${CMAKE_BINARY_DIR}/test-copper-ring)
+set_tests_properties(coupled_copper_ring_orientation PROPERTIES TIMEOUT 300)
 # The 30° interface reaching the outflow boundary x = 100 (it used to trap a gas sliver in
 # the last column, whose density grew until it went negative at step 145): the run ends
 # at t = 10 with every state admissible and the ledger balanced (both checked by the run).
