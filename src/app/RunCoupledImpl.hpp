@@ -409,6 +409,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
         sum.metrics.push_back({"coupled.interface_cell_steps", static_cast<double>(interfaceCells)});
         sum.metrics.push_back({"coupled.separated_cell_steps", static_cast<double>(separated)});
         sum.series.push_back({"coupled.interface_cells", hInterface});
+        addTimers(sum, level.timers());
       });
   return sum;
 }

@@ -58,6 +58,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coupling/Extension.hpp"
@@ -186,6 +187,28 @@ struct CoupledStepReport {
   interface::VofStepStats vof;
 };
 
+/// Wall time per part of the coupled steps (this rank), in the order of a step: so that a
+/// user sees where a coupled run's time goes (summary.json "timers", the end of run.log).
+struct CoupledStepTimers {
+  double extension = 0;     ///< ghosts, classes and extended states (§4.1, §6.2.4)
+  double planes = 0;        ///< the tⁿ and tⁿ⁺¹ planes (ELVIRA, §3.1)
+  double interfaces = 0;    ///< the interface Riemann problems and F^B (§5.3, eq. 151)
+  double vof = 0;           ///< the interface velocity field and the fractions' advection (eqs. 24–28, 152–153)
+  double apertures = 0;     ///< space–time apertures, A^B and the missing F^B (eqs. 42–47, §6.2.2)
+  double fluxes = 0;        ///< each phase's own CTU fluxes (§4.2)
+  double cutCells = 0;      ///< the hybrid update, the fluids' sources and the ledger (eqs. 11–15, 159)
+  double redistribution = 0;///< the deficits' redistribution and its passes (eqs. 16–17)
+  double sources = 0;       ///< the solids' sources after the redistribution (eqs. 157–158)
+  double constraints = 0;   ///< the constraint passes (§6.2.3)
+
+  std::vector<std::pair<std::string, double>> named() const {
+    return {{"extension", extension}, {"planes", planes},   {"interface_problems", interfaces},
+            {"vof", vof},             {"apertures", apertures}, {"phase_fluxes", fluxes},
+            {"cut_cell_update", cutCells}, {"redistribution", redistribution}, {"solid_sources", sources},
+            {"constraints", constraints}};
+  }
+};
+
 /// Where the interface problems' velocity (eq. 153) enters the interface velocity field
 /// of §5.3.4 (`coupled.interface_velocity`).
 enum class InterfaceVelocityRule {
@@ -245,6 +268,8 @@ class CoupledLevel {
   /// with the normal out of the phase), per component. Over both phases the momentum and
   /// energy parts cancel (the tractions are equal and opposite), and the mass part is 0.
   const std::vector<Real>& interfaceOutflow(int a) const { return exchange_[a]; }
+  /// Seconds per part of the steps so far (this rank).
+  const CoupledStepTimers& timers() const { return timers_; }
 
  private:
   void extendPhases();
@@ -256,6 +281,14 @@ class CoupledLevel {
   /// mean (Step 5c). Collective (exchanges F^B and its flags).
   template <class Apertures, class Planes>
   void closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1, const LevelData<D>& frac0);
+  /// The local boxes one phase fills with every cell within pureMargin_ of them (Λ = 1
+  /// at tⁿ, in this box and in every box that near, periodic images included): pure_[l] is
+  /// that phase, or −1. No interface reaches such a box within the step (the extension,
+  /// the phases' stencils and the first-order band reach at most ghost + reach cells, the
+  /// interface moves less than a cell, the redistribution and the F^B estimate 1 and 2),
+  /// so its step is the phase's single-phase update: full apertures, no A^B, no F^B,
+  /// no deficits. Collective (an all-reduce of one integer per box).
+  void findPureBoxes();
   /// Which of VofAdvection::Planes::planes describes phase a: with two phases only phase
   /// 0 is reconstructed (phase 1's planes are its negation), with more every phase.
   int planeSet(int a) const { return numPhases() == 2 ? 0 : a; }
@@ -275,6 +308,9 @@ class CoupledLevel {
   std::vector<LevelData<D>> hasFB_;      ///< 1 where phase a's F^B was solved
   std::vector<std::vector<Real>> outflow_, exchange_;
   long separated_ = 0, interfaces_ = 0;
+  int pureMargin_ = 0;
+  std::vector<int> pure_;  ///< per local box: the phase that fills it and its surroundings, or −1
+  CoupledStepTimers timers_;
 };
 
 }  // namespace cesf::coupling

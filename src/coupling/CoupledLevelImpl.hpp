@@ -100,6 +100,7 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::vector<CoupledPha
   int clsGhost = 2;
   for (const auto& p : phases_)
     if (p.material) clsGhost = std::max(clsGhost, p.material->ghost() + p.material->reach());
+  pureMargin_ = clsGhost + 3;  // + the extension's 2 cells and the interface's motion (< 1 cell)
   frac_ = LevelData<D>(layout, N, std::max(2, interface::VofAdvection<D>::ghostWidth()));
   cls_.resize(N);
   fB_.resize(N);
@@ -121,6 +122,52 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::vector<CoupledPha
   normal_ = LevelData<D>(layout, 3, 2);
   hasStar_ = LevelData<D>(layout, 1, 3);
   spreads_ = LevelData<D>(layout, 1, 3);
+}
+
+template <int D>
+void CoupledLevel<D>::findPureBoxes() {
+  const int N = numPhases();
+  // Step 1. Each box's own verdict: the phase whose fraction is 1 in all its cells (+1), or 0.
+  std::vector<long> uniform(static_cast<std::size_t>(layout_.size()), 0);
+  for (int l = 0; l < frac_.numLocal(); ++l) {
+    const ConstView L = frac_[l].constView();
+    int a = -1;
+    for (int q = 0; q < N && a < 0; ++q) {
+      bool all = true;
+      forEachCell(frac_.validBox(l), [&](int i, int j, int k) { all = all && L(i, j, k, q) == 1; });
+      if (all) a = q;
+    }
+    uniform[static_cast<std::size_t>(frac_.globalIndex(l))] = a + 1;
+  }
+  mpi::allSumInts(uniform);
+  // Step 2. A box is pure when every box within the margin (and its periodic images) is
+  // uniform in the same phase. Beyond a non-periodic boundary the ghosts are images of
+  // cells within the margin, which the boxes inside already cover.
+  const Box<D>& dom = layout_.domain().box();
+  pure_.assign(static_cast<std::size_t>(frac_.numLocal()), -1);
+  for (int l = 0; l < frac_.numLocal(); ++l) {
+    const long mine = uniform[static_cast<std::size_t>(frac_.globalIndex(l))];
+    if (mine == 0) continue;
+    const Box<D> reach = grow(frac_.validBox(l), pureMargin_);
+    bool ok = true;
+    const int nShift = D == 1 ? 3 : (D == 2 ? 9 : 27);
+    for (int s = 0; s < nShift && ok; ++s) {
+      IntVect<D> sh;
+      int code = s;
+      bool skip = false;
+      for (int d = 0; d < D; ++d) {
+        const int o = code % 3 - 1;
+        code /= 3;
+        if (o != 0 && !layout_.domain().isPeriodic(d)) skip = true;
+        sh[d] = o * dom.size(d);
+      }
+      if (skip) continue;
+      const Box<D> r = shift(reach, sh);
+      for (int b = 0; b < layout_.size() && ok; ++b)
+        if (uniform[static_cast<std::size_t>(b)] != mine && layout_.box(b).intersects(r)) ok = false;
+    }
+    if (ok) pure_[static_cast<std::size_t>(l)] = static_cast<int>(mine - 1);
+  }
 }
 
 template <int D>
@@ -168,6 +215,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   };
   hydro::collectively([&] {
   for (int l = 0; l < frac_.numLocal(); ++l) {
+    if (pure_[l] >= 0) continue;  // every cell full, its face neighbours too: no interface
     const ConstView L = frac_[l].constView();
     std::array<ConstView, kMaxPhases> P;
     for (std::size_t q = 0; q < planes[l].planes.size(); ++q) P[q] = planes[l].planes[q].constView();
@@ -360,6 +408,7 @@ void CoupledLevel<D>::closeApertures(const Apertures& aps, const Planes& planes0
     if (!m) continue;
     const int nc = m->nComp();
     for (int l = 0; l < frac_.numLocal(); ++l) {
+      if (pure_[l] >= 0) continue;  // A^B = 0
       const ConstView ab = aps[a][l].AB.view(), nt = aps[a][l].nT.view();
       const ConstView L0 = frac0[l].constView(), L1 = frac_[l].constView();
       const ConstView p0 = planes0[l].planes[planeSet(a)].constView(), p1 = planes1[l].planes[planeSet(a)].constView();
@@ -408,17 +457,23 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   const int N = numPhases();
   rep.unplaced.resize(N);
   const std::array<Real, D>& dx = layout_.domain().dx();
+  hydro::Stopwatch sw;
   // Step 1. Ghosts of the phases and of the fractions.
   for (auto& p : phases_)
     if (p.material) p.material->fillGhosts();
   frac_.exchange();
   scalarBC_.fill(frac_);
+  // Step 1b. The boxes far from every interface, whose step is a single-phase update.
+  findPureBoxes();
   // Step 2. Classes and extended states (§4.1, §6.2.4).
   extendPhases();
+  timers_.extension += sw.lap();
   // Step 3. The tⁿ planes; the interface problems of the two-phase cells (§5.3).
   const auto planes0 = vof_.planesOfLevel(frac_, 1);
+  timers_.planes += sw.lap();
   solveInterfaces(planes0, dt);
   if (options_.velocityCorrection) correctExtendedVelocities();
+  timers_.interfaces += sw.lap();
   // Step 4. The interface velocity field (eqs. 152–153, extended into vacuum), its face
   // averages (eq. 28), the fractions at tⁿ⁺¹ (eqs. 24–27) and their planes.
   LevelData<D> vField(layout_, 3, 2);
@@ -475,7 +530,9 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   // its faces is 0 by eq. 153, but eq. 28 would average in the fluid's).
   const bool wall = phases_[0].rigid || phases_[1].rigid;
   if (!wall) rep.vof = vof_.advance(frac_, dt, fv, planes0, N > 2 ? &moduli : nullptr);  // the tⁿ planes of Step 3
+  timers_.vof += sw.lap();
   const auto planes1 = vof_.planesOfLevel(frac_, 1);  // (fills the fractions' ghosts)
+  timers_.planes += sw.lap();
 
   // Step 5a. Every phase's space–time apertures (eqs. 42–46) on every local box from its
   // own planes (N = 2: phase 1's are phase 0's negated); with more than two phases those
@@ -495,6 +552,20 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     aps[a].resize(static_cast<std::size_t>(frac_.numLocal()));
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const Box<D>& vb = frac_.validBox(l);
+      if (pure_[l] >= 0) {
+        // A pure box: its phase's faces open all step (eq. 42 with both estimates 1: Δt ×
+        // the face's area, as spaceTimeApertures computes it), the others' closed; no A^B.
+        BoxApertures& b = aps[a][l];
+        for (int d = 0; d < D; ++d) {
+          Real area = 1;
+          for (int e = 0; e < D; ++e)
+            if (e != d) area *= dx[e];
+          b.A[d].define(surroundingNodes(vb, d), 1, pure_[l] == a ? dt * area : Real(0));
+        }
+        b.AB.define(vb, 1, 0.0);
+        b.nT.define(vb, 3, 0.0);
+        continue;
+      }
       FArray<D> neg0, neg1;
       if (N == 2 && a == 1) {
         neg0 = detail::negatedPlanes(planes0[l].planes[0]);
@@ -520,6 +591,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   }
   if (N > 2)
     for (int l = 0; l < frac_.numLocal(); ++l) {
+      if (pure_[l] >= 0) continue;  // one phase's faces full, the others' 0: nothing to scale
       std::vector<std::array<View, D>> all;
       for (int a = 0; a < N; ++a) all.push_back(aps[a][l].views());
       rep.renormalizedFaces += renormalizeApertures<D>(frac_.validBox(l), all, dt, dx);
@@ -529,6 +601,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
 
   // Step 5b. F^B where A^B ≠ 0 and the tⁿ interface problems gave none (§6.2.2).
   closeApertures(aps, planes0, planes1, frac0);
+  timers_.apertures += sw.lap();
 
   // Steps 5c–7 for each material phase.
   for (int a = 0; a < N; ++a) {
@@ -556,23 +629,34 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         outByBox.push_back(std::vector<Real>(nc, 0.0));
         exByBox.push_back(std::vector<Real>(nc, 0.0));
         U0[l] = detail::copyOf(U[l]);
+        timers_.cutCells += sw.lap();
         continue;
       }
       // Step 5c. F^B where A^B ≠ 0 and still none: the neighbours' mean (§6.2.2).
       const std::array<FArray<D>, D>& A = aps[a][l].A;
       const FArray<D>& AB = aps[a][l].AB;
       const ConstView frac0a = componentView(frac0[l].constView(), a), frac1a = componentView(frac_[l].constView(), a);
-      FArray<D> has = detail::copyOf(hasFB_[a][l]), FB = detail::copyOf(fB_[a][l]);
-      rep.unresolvedFB += estimateMissingBoundaryFlux<D>(vb, nc, AB.view(), has.view(), FB.view());
+      // A box this phase fills far from any interface (findPureBoxes) has no A^B, so no
+      // F^B to estimate (its F^B stays unread), every cell of its stencil present and none
+      // first-order.
+      const bool pure = pure_[l] == a;
+      FArray<D> has, FB;
+      if (!pure) {
+        has = detail::copyOf(hasFB_[a][l]);
+        FB = detail::copyOf(fB_[a][l]);
+        rep.unresolvedFB += estimateMissingBoundaryFlux<D>(vb, nc, AB.view(), has.view(), FB.view());
+      }
+      timers_.apertures += sw.lap();
       // Step 6. The phase's own CTU fluxes on its present and extended cells (§4.2).
       const Box<D> gm = grow(vb, m->ghost());
-      FArray<D> present(gm, 1, 0.0), first(gm, 1, 0.0);
-      phaseMasks<D>(gm, cls_[a][l].constView(), m->reach(), present.view(), first.view());
+      FArray<D> present(gm, 1, pure ? 1.0 : 0.0), first(gm, 1, 0.0);
+      if (!pure) phaseMasks<D>(gm, cls_[a][l].constView(), m->reach(), present.view(), first.view());
       hydro::CellMasks masks;
       masks.present = present.view();
       masks.firstOrder = first.view();
       hydro::BoxFluxes<D> F;
       m->computeFluxes(l, masks, dt, F);
+      timers_.fluxes += sw.lap();
       // Step 7a. The hybrid update and the deficits (eqs. 11, 13–15).
       U0[l] = detail::copyOf(U[l]);
       CutCellInputs<D> in;
@@ -582,7 +666,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         in.flux[d] = F.f[d].view();
         in.aperture[d] = A[d].view();
       }
-      in.boundaryFlux = FB.view();
+      in.boundaryFlux = pure ? fB_[a][l].view() : FB.view();  // read where A^B ≠ 0 only
       in.boundaryAperture = AB.view();
       in.frac0 = frac0a;
       in.frac1 = frac1a;
@@ -592,8 +676,14 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       // Step 7b. Eq. (159): a fluid's sources (the reaction) in the single-phase update,
       // before the redistribution. They change U^ref, not the deficit (which eq. 15
       // takes from the difference of two updates that both carry them).
-      if (m->sourcePlacement() == SourcePlacement::BeforeRedistribution)
-        detail::sourcesWherePresent<D>(*m, l, vb, U0[l].view(), Uref[l].view(), frac1a, dt);
+      // (In a pure box every cell is the phase's; a state its sources cannot take fails
+      // the step there, as the run would after it.)
+      if (m->sourcePlacement() == SourcePlacement::BeforeRedistribution) {
+        if (pure)
+          m->sources(l, U0[l].view(), Uref[l].view(), dt);
+        else
+          detail::sourcesWherePresent<D>(*m, l, vb, U0[l].view(), Uref[l].view(), frac1a, dt);
+      }
       // The ledger: what leaves the domain through this box's boundary faces (Σ A F,
       // outward positive).
       std::vector<Real> out(nc, 0.0);
@@ -610,16 +700,20 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       }
       // And what it gives through its interfaces (Σ A^B F^B).
       std::vector<Real> ex(nc, 0.0);
-      const ConstView ab = AB.view(), fb = FB.view();
-      forEachCell(vb, [&](int i, int j, int k) {
-        if (ab(i, j, k) != 0)
-          for (int c = 0; c < nc; ++c) ex[c] += ab(i, j, k) * fb(i, j, k, c);
-      });
+      if (!pure) {
+        const ConstView ab = AB.view(), fb = FB.view();
+        forEachCell(vb, [&](int i, int j, int k) {
+          if (ab(i, j, k) != 0)
+            for (int c = 0; c < nc; ++c) ex[c] += ab(i, j, k) * fb(i, j, k, c);
+        });
+      }
       ids.push_back(U.globalIndex(l));
       outByBox.push_back(std::move(out));
       exByBox.push_back(std::move(ex));
+      timers_.cutCells += sw.lap();
     }
     });
+    timers_.cutCells += sw.lap();
     const std::vector<Real> o = mpi::orderedSum(ids, outByBox, layout_.size(), nc);
     const std::vector<Real> x = mpi::orderedSum(ids, exByBox, layout_.size(), nc);
     for (int c = 0; c < nc; ++c) {
@@ -636,14 +730,19 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     LevelData<D> weights;
     if (ownWeights) {
       weights = LevelData<D>(layout_, nc, 2);
-      for (int l = 0; l < frac_.numLocal(); ++l)
-        m->redistributionWeights(weights[l].box(), Uref[l].constView(), weights[l].view());
+      for (int l = 0; l < frac_.numLocal(); ++l)  // read next to deficits only: none in pure boxes
+        if (pure_[l] < 0) m->redistributionWeights(weights[l].box(), Uref[l].constView(), weights[l].view());
     }
     auto redistributeAll = [&](const LevelData<D>* accept) {
       lostByBox.clear();
       hydro::collectively([&] {
         for (int l = 0; l < frac_.numLocal(); ++l) {
           std::vector<Real> lost(nc, 0.0);
+          if (pure_[l] >= 0) {  // no deficit within reach: U = U^ref
+            U[l].copy(Uref[l], U.validBox(l), 0, 0, nc);
+            lostByBox.push_back(std::move(lost));
+            continue;
+          }
           redistribute<D>(U.validBox(l), nc, componentView(frac_[l].constView(), a), Uref[l].constView(),
                           deficit[l].constView(), 0, dx, U[l].view(), lost.data(),
                           accept ? (*accept)[l].constView() : ConstView(),
@@ -673,6 +772,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       for (int pass = 0; pass < kPasses; ++pass) {
         long refused = 0;
         for (int l = 0; l < frac_.numLocal(); ++l) {
+          if (pure_[l] >= 0) continue;  // no shares to refuse
           const ConstView L1 = frac_[l].constView();
           forEachCell(U.validBox(l), [&](int i, int j, int k) {
             if (!(L1(i, j, k, a) > 0) || m->admissible(U[l].constView(), i, j, k)) return;
@@ -690,6 +790,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         redistributeAll(&accept);
       }
     }
+    timers_.redistribution += sw.lap();
     std::vector<Real> absent(nc);
     m->absentConserved(absent.data());
     hydro::collectively([&] {
@@ -709,6 +810,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     }
     });
     rep.unplaced[a] = mpi::orderedSum(ids, lostByBox, layout_.size(), nc);  // same boxes, same order as ids
+    timers_.sources += sw.lap();
   }
   // Step 8. The constraint passes of the phases (§6.2.3: a solid's ∇×gᵀ correction in
   // 2D and 3D), on the fractions at tⁿ⁺¹ with fresh ghosts.
@@ -718,6 +820,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     for (int a = 0; a < N; ++a)
       if (MaterialPhase<D>* m = phases_[a].material.get()) m->constraintPasses(frac_, a, options_.curlDiffusion);
   }
+  timers_.constraints += sw.lap();
   rep.interfaceCells = interfaces_;
   rep.separatedCells = separated_;
   rep.unresolvedFB = mpi::allSumInt(rep.unresolvedFB);

@@ -44,12 +44,23 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
     if (!(frac1(i, j, k) > 0) || (masked && !(accept(i, j, k) > 0))) return Real(0);
     return own ? weights(i, j, k, n) : Uref(i, j, k, rhoComp);
   };
-  // Step 1. W of eq. (17) on the cells grown by 1 (the neighbours whose deficits are
-  // gathered), per component when the components have weights of their own.
+  // Step 1. Which cells of the grown box have a deficit at all: deficits live next to
+  // interfaces, so most cells neither give nor take (skipping a zero deficit adds nothing
+  // but the sign of a zero: exact). A cell takes only from the deficits within one cell.
   const Box<D> g1 = grow(cells, 1);
+  FArray<D> has(g1, 1, 0.0);
+  const View hv = has.view();
+  forEachCell(g1, [&](int i, int j, int k) {
+    bool any = false;
+    for (int n = 0; n < ncomp; ++n) any = any || deficit(i, j, k, n) != 0;
+    hv(i, j, k) = any ? 1 : 0;
+  });
+  // Step 2. W of eq. (17) where a deficit is to be shared, per component when the
+  // components have weights of their own.
   FArray<D> W(g1, nw, 0.0);
   const View w = W.view();
   forEachCell(g1, [&](int i, int j, int k) {
+    if (hv(i, j, k) == 0) return;
     for (int n = 0; n < nw; ++n) {
       Real s = 0;
       forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) { s += frac1(a, b, c) * V * weight(a, b, c, n); });
@@ -58,22 +69,19 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
   });
   if (unplaced)
     for (int n = 0; n < ncomp; ++n) unplaced[n] = 0;
-  // Step 1b. Which cells of g1 have a deficit at all: deficits live next to interfaces,
-  // so most cells gather nothing (skipping a zero deficit adds nothing but the sign of a
-  // zero: exact).
-  FArray<D> has(g1, 1, 0.0);
-  const View hv = has.view();
-  forEachCell(g1, [&](int i, int j, int k) {
-    bool any = false;
-    for (int n = 0; n < ncomp; ++n) any = any || deficit(i, j, k, n) != 0;
-    hv(i, j, k) = any ? 1 : 0;
-  });
-  // Step 2. Eq. (16) as a gather: each cell takes w_c δM_l / W_l from every neighbour l.
+  // Step 3. Eq. (16) as a gather: each cell takes w_c δM_l / W_l from every neighbour l
+  // with a deficit; a cell with none within one cell keeps U^ref.
   forEachCell(cells, [&](int i, int j, int k) {
+    bool near = false;
+    forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) { near = near || hv(a, b, c) != 0; });
+    if (!near) {
+      for (int n = 0; n < ncomp; ++n) U1(i, j, k, n) = Uref(i, j, k, n);
+      return;
+    }
     for (int n = 0; n < ncomp; ++n) {
       const int q = own ? n : 0;
       U1(i, j, k, n) = Uref(i, j, k, n);
-      if (!(w(i, j, k, q) > 0)) {
+      if (hv(i, j, k) != 0 && !(w(i, j, k, q) > 0)) {
         if (masked && frac1(i, j, k) > 0) {
           // Every neighbour refuses: the cell keeps its deficit, which makes its state the
           // conservative update's (U^ref + δM/(Λⁿ⁺¹V), eqs. 14–15).
@@ -85,8 +93,9 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
       const Real wc = weight(i, j, k, q);
       if (!(wc > 0)) continue;
       forNeighbours<D>(i, j, k, 1, [&](int a, int b, int c) {
+        if (hv(a, b, c) == 0) return;
         const Real Wl = w(a, b, c, q);
-        if (!(Wl > 0) || hv(a, b, c) == 0) return;
+        if (!(Wl > 0)) return;
         U1(i, j, k, n) += wc / Wl * deficit(a, b, c, n);
       });
     }

@@ -85,6 +85,11 @@ long allSumInt(long x) {
   return r;
 }
 
+void allSumInts(std::vector<long>& v) {
+  if (v.empty()) return;
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_LONG, MPI_SUM, g_comm);
+}
+
 bool launchedByLauncher() {
   // OpenMPI, MPICH/Hydra and PMIx-based launchers set these in every process they start.
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS", "SLURM_PROCID"})

@@ -45,6 +45,9 @@ Real allMin(Real x);
 Real allMax(Real x);
 /// Global sum of an integer (exact, so deterministic).
 long allSumInt(long x);
+/// Global element-wise sum of an integer vector of the same length on every rank (exact):
+/// with each rank writing only its own entries and 0 elsewhere, every rank gets them all.
+void allSumInts(std::vector<long>& v);
 
 /// If any rank fails (`failed`), every rank throws the lowest failing rank's `error`
 /// (message and site), marked shared; otherwise returns. Collective.
