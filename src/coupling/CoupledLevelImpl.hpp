@@ -610,6 +610,9 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     const int nc = m->nComp();
     LevelData<D>& U = m->U();
     LevelData<D> Uref(layout_, nc, 2), deficit(layout_, nc, 2);
+    // Uⁿ kept apart for the sources after the redistribution (a solid's), which reads it
+    // after U holds Uⁿ⁺¹.
+    const bool keepU0 = m->sourcePlacement() == SourcePlacement::AfterRedistribution;
     std::vector<FArray<D>> U0(static_cast<std::size_t>(frac_.numLocal()));
     std::vector<int> ids;
     std::vector<std::vector<Real>> outByBox, exByBox;
@@ -628,7 +631,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         ids.push_back(U.globalIndex(l));
         outByBox.push_back(std::vector<Real>(nc, 0.0));
         exByBox.push_back(std::vector<Real>(nc, 0.0));
-        U0[l] = detail::copyOf(U[l]);
+        if (keepU0) U0[l] = detail::copyOf(U[l]);
         timers_.cutCells += sw.lap();
         continue;
       }
@@ -657,22 +660,34 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       hydro::BoxFluxes<D> F;
       m->computeFluxes(l, masks, dt, F);
       timers_.fluxes += sw.lap();
-      // Step 7a. The hybrid update and the deficits (eqs. 11, 13–15).
-      U0[l] = detail::copyOf(U[l]);
-      CutCellInputs<D> in;
-      in.ncomp = nc;
-      in.U0 = U0[l].view();
-      for (int d = 0; d < D; ++d) {
-        in.flux[d] = F.f[d].view();
-        in.aperture[d] = A[d].view();
+      // Step 7a. The hybrid update and the deficits (eqs. 11, 13–15); Uⁿ read in place
+      // unless the sources after the redistribution need it.
+      if (keepU0) U0[l] = detail::copyOf(U[l]);
+      const ConstView u0 = keepU0 ? U0[l].constView() : U[l].constView();
+      if (pure) {
+        std::array<ConstView, D> fluxes;
+        std::array<Real, D> open;
+        for (int d = 0; d < D; ++d) {
+          fluxes[d] = F.f[d].view();
+          open[d] = A[d].view()(vb.lo(0), D > 1 ? vb.lo(1) : 0, D > 2 ? vb.lo(2) : 0);  // all equal
+        }
+        openBoxUpdate<D>(vb, nc, u0, fluxes, open, dx, Uref[l].view(), deficit[l].view());
+      } else {
+        CutCellInputs<D> in;
+        in.ncomp = nc;
+        in.U0 = u0;
+        for (int d = 0; d < D; ++d) {
+          in.flux[d] = F.f[d].view();
+          in.aperture[d] = A[d].view();
+        }
+        in.boundaryFlux = FB.view();  // read where A^B ≠ 0 only
+        in.boundaryAperture = AB.view();
+        in.frac0 = frac0a;
+        in.frac1 = frac1a;
+        in.dt = dt;
+        in.dx = dx;
+        hybridUpdate<D>(vb, in, Uref[l].view(), deficit[l].view());
       }
-      in.boundaryFlux = pure ? fB_[a][l].view() : FB.view();  // read where A^B ≠ 0 only
-      in.boundaryAperture = AB.view();
-      in.frac0 = frac0a;
-      in.frac1 = frac1a;
-      in.dt = dt;
-      in.dx = dx;
-      hybridUpdate<D>(vb, in, Uref[l].view(), deficit[l].view());
       // Step 7b. Eq. (159): a fluid's sources (the reaction) in the single-phase update,
       // before the redistribution. They change U^ref, not the deficit (which eq. 15
       // takes from the difference of two updates that both carry them).
@@ -680,9 +695,9 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       // the step there, as the run would after it.)
       if (m->sourcePlacement() == SourcePlacement::BeforeRedistribution) {
         if (pure)
-          m->sources(l, U0[l].view(), Uref[l].view(), dt);
+          m->sources(l, u0, Uref[l].view(), dt);
         else
-          detail::sourcesWherePresent<D>(*m, l, vb, U0[l].view(), Uref[l].view(), frac1a, dt);
+          detail::sourcesWherePresent<D>(*m, l, vb, u0, Uref[l].view(), frac1a, dt);
       }
       // The ledger: what leaves the domain through this box's boundary faces (Σ A F,
       // outward positive).

@@ -34,6 +34,25 @@ void hybridUpdate(const Box<D>& cells, const CutCellInputs<D>& in, View Uref, Vi
 }
 
 template <int D>
+void openBoxUpdate(const Box<D>& cells, int ncomp, ConstView U0, const std::array<ConstView, D>& flux,
+                   const std::array<Real, D>& aperture, const std::array<Real, D>& dx, View Uref, View deficit) {
+  Real V = 1;
+  for (int d = 0; d < D; ++d) V *= dx[d];
+  const Real iV = 1 / V;
+  for (int n = 0; n < ncomp; ++n)
+    forEachCell(cells, [&](int i, int j, int k) {
+      // Eq. (11) with full apertures, as hybridUpdate sums it (d in order).
+      Real fluxes = 0;
+      for (int d = 0; d < D; ++d) {
+        const Real fl = flux[d](i, j, k, n), fh = flux[d](i + (d == 0), j + (d == 1), k + (d == 2), n);
+        fluxes += aperture[d] * fh - aperture[d] * fl;
+      }
+      Uref(i, j, k, n) = U0(i, j, k, n) - iV * fluxes;  // eq. (14), Λⁿ⁺¹ = Λⁿ = 1
+      deficit(i, j, k, n) = 0;                          // eq. (15), 1 − Λⁿ⁺¹ = 0
+    });
+}
+
+template <int D>
 void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Uref, ConstView deficit, int rhoComp,
                   const std::array<Real, D>& dx, View U1, Real* unplaced, ConstView accept, ConstView weights) {
   Real V = 1;
@@ -104,6 +123,8 @@ void redistribute(const Box<D>& cells, int ncomp, ConstView frac1, ConstView Ure
 
 #define CESF_INSTANTIATE_CUTCELL(D)                                                                      \
   template void hybridUpdate<D>(const Box<D>&, const CutCellInputs<D>&, View, View);                   \
+  template void openBoxUpdate<D>(const Box<D>&, int, ConstView, const std::array<ConstView, D>&,          \
+                                 const std::array<Real, D>&, const std::array<Real, D>&, View, View);    \
   template void redistribute<D>(const Box<D>&, int, ConstView, ConstView, ConstView, int,               \
                                 const std::array<Real, D>&, View, Real*, ConstView, ConstView);
 CESF_INSTANTIATE_CUTCELL(1)

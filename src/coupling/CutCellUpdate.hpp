@@ -61,6 +61,15 @@ struct CutCellInputs {
 template <int D>
 void hybridUpdate(const Box<D>& cells, const CutCellInputs<D>& in, View Uref, View deficit);
 
+/// Eq. (14) where the phase fills every cell all step and every face is open (Λⁿ = Λⁿ⁺¹
+/// = 1, A_d = Δt × the face's area on every d-face, no A^B: a box far from interfaces):
+/// U^ref = Uⁿ − (1/V) Σ_d A_d (F_{+d} − F_{−d}) with the same products and sums as
+/// hybridUpdate there (equal to it but for the sign of a zero), a component at a time at
+/// unit stride; the deficit (eq. 15, a factor 1 − Λⁿ⁺¹ = 0) is 0. `aperture[d]` is A_d.
+template <int D>
+void openBoxUpdate(const Box<D>& cells, int ncomp, ConstView U0, const std::array<ConstView, D>& flux,
+                   const std::array<Real, D>& aperture, const std::array<Real, D>& dx, View Uref, View deficit);
+
 /// Eqs. (16)–(17) on `cells`: U1 = U^ref plus each cell's share of its neighbours'
 /// deficits, weighted by ρ^ref (component rhoComp of Uref) where Λⁿ⁺¹ > 0; cells with
 /// Λⁿ⁺¹ = 0 get U^ref and no share. Reads deficit on `cells` grown by 1 and frac1, Uref
