@@ -311,6 +311,22 @@ class CoupledLevel {
   int pureMargin_ = 0;
   std::vector<int> pure_;  ///< per local box: the phase that fills it and its surroundings, or −1
   CoupledStepTimers timers_;
+  /// The step's arrays, kept across steps (allocating and clearing them each step was a
+  /// third of a large 2D step): the interface velocity field, the fractions at tⁿ, per
+  /// material phase U^ref, the deficits and the redistribution weights, and per phase and
+  /// box the apertures.
+  struct BoxApertures {
+    std::array<FArray<D>, D> A;
+    FArray<D> AB, nT;
+    std::array<View, D> views() {
+      std::array<View, D> v;
+      for (int d = 0; d < D; ++d) v[d] = A[d].view();
+      return v;
+    }
+  };
+  LevelData<D> vField_, frac0_;
+  std::vector<LevelData<D>> uref_, deficit_, weights_;
+  std::vector<std::vector<BoxApertures>> aps_;
 };
 
 }  // namespace cesf::coupling

@@ -118,6 +118,17 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::vector<CoupledPha
   }
   // Three ghosts: the interface velocity field reads the stars of the neighbours of the
   // cells it fills (InterfaceFields.hpp).
+  vField_ = LevelData<D>(layout, 3, 2);
+  frac0_ = LevelData<D>(layout, N, frac_.ghost());
+  uref_.resize(N);
+  deficit_.resize(N);
+  weights_.resize(N);
+  for (int a = 0; a < N; ++a)
+    if (const MaterialPhase<D>* m = phases_[a].material.get()) {
+      uref_[a] = LevelData<D>(layout, m->nComp(), 2);
+      deficit_[a] = LevelData<D>(layout, m->nComp(), 2);
+      if (m->weighsComponents()) weights_[a] = LevelData<D>(layout, m->nComp(), 2);
+    }
   vInterface_ = LevelData<D>(layout, 3, 3);
   normal_ = LevelData<D>(layout, 3, 2);
   hasStar_ = LevelData<D>(layout, 1, 3);
@@ -476,7 +487,8 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   timers_.interfaces += sw.lap();
   // Step 4. The interface velocity field (eqs. 152–153, extended into vacuum), its face
   // averages (eq. 28), the fractions at tⁿ⁺¹ (eqs. 24–27) and their planes.
-  LevelData<D> vField(layout_, 3, 2);
+  LevelData<D>& vField = vField_;  // kept across steps; zeroed as a new one would be
+  vField.setVal(0);
   for (int l = 0; l < frac_.numLocal(); ++l) {
     const Box<D> g2 = grow(frac_.validBox(l), 2);
     FArray<D> mf(g2, 1, 0.0), vm(g2, 3, 0.0);
@@ -505,7 +517,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     fv[l].define(grow(frac_.validBox(l), 1));
     advection::averageToFaces<D>(vField[l], 0, fv[l]);
   }
-  LevelData<D> frac0(layout_, N, frac_.ghost());
+  LevelData<D>& frac0 = frac0_;  // kept across steps, every value copied
   for (int l = 0; l < frac_.numLocal(); ++l) frac0[l].copy(frac_[l], frac_[l].box(), 0, 0, N);
   // With more than two phases eq. (26) needs each phase's modulus M (eqs. 154–156) where
   // it is present or extended at tⁿ (elsewhere its Λ̃ is at most a sliver; 1 stands in):
@@ -537,16 +549,12 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   // Step 5a. Every phase's space–time apertures (eqs. 42–46) on every local box from its
   // own planes (N = 2: phase 1's are phase 0's negated); with more than two phases those
   // of all phases, vacuum's too, renormalized face by face (§3.3); then A^B (eq. 47).
-  struct BoxApertures {
-    std::array<FArray<D>, D> A;
-    FArray<D> AB, nT;
-    std::array<View, D> views() {
-      std::array<View, D> v;
-      for (int d = 0; d < D; ++d) v[d] = A[d].view();
-      return v;
-    }
+  // (The arrays are the level's, kept across steps: every value is written below.)
+  auto& aps = aps_;
+  aps.resize(static_cast<std::size_t>(N));
+  auto ensure = [](FArray<D>& f, const Box<D>& box, int nc) {
+    if (f.box() != box || f.nComp() != nc) f.define(box, nc);
   };
-  std::vector<std::vector<BoxApertures>> aps(N);
   for (int a = 0; a < N; ++a) {
     if (!phases_[a].material && N == 2) continue;
     aps[a].resize(static_cast<std::size_t>(frac_.numLocal()));
@@ -560,10 +568,13 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
           Real area = 1;
           for (int e = 0; e < D; ++e)
             if (e != d) area *= dx[e];
-          b.A[d].define(surroundingNodes(vb, d), 1, pure_[l] == a ? dt * area : Real(0));
+          ensure(b.A[d], surroundingNodes(vb, d), 1);
+          b.A[d].setVal(pure_[l] == a ? dt * area : Real(0));
         }
-        b.AB.define(vb, 1, 0.0);
-        b.nT.define(vb, 3, 0.0);
+        ensure(b.AB, vb, 1);
+        ensure(b.nT, vb, 3);
+        b.AB.setVal(0);
+        b.nT.setVal(0);
         continue;
       }
       FArray<D> neg0, neg1;
@@ -583,10 +594,10 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       ai.domain = layout_.domain().box();
       for (int d = 0; d < D; ++d) ai.periodic[d] = layout_.domain().isPeriodic(d);
       BoxApertures& b = aps[a][l];
-      for (int d = 0; d < D; ++d) b.A[d].define(surroundingNodes(vb, d), 1);
-      b.AB.define(vb, 1, 0.0);
-      b.nT.define(vb, 3, 0.0);
-      spaceTimeApertures<D>(vb, ai, b.views(), b.AB.view(), b.nT.view());
+      for (int d = 0; d < D; ++d) ensure(b.A[d], surroundingNodes(vb, d), 1);
+      ensure(b.AB, vb, 1);
+      ensure(b.nT, vb, 3);
+      spaceTimeApertures<D>(vb, ai, b.views(), b.AB.view(), b.nT.view());  // writes every face and cell
     }
   }
   if (N > 2)
@@ -609,7 +620,11 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     if (!m) continue;
     const int nc = m->nComp();
     LevelData<D>& U = m->U();
-    LevelData<D> Uref(layout_, nc, 2), deficit(layout_, nc, 2);
+    // Kept across steps: the valid cells of a box that computes are all written, its ghosts
+    // by the exchange (those beyond a physical boundary are never written: 0, no weight);
+    // a box that computes nothing for the phase is zeroed.
+    LevelData<D>& Uref = uref_[a];
+    LevelData<D>& deficit = deficit_[a];
     // Uⁿ kept apart for the sources after the redistribution (a solid's), which reads it
     // after U holds Uⁿ⁺¹.
     const bool keepU0 = m->sourcePlacement() == SourcePlacement::AfterRedistribution;
@@ -628,6 +643,8 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       const ConstView cl = cls_[a][l].constView();
       forEachCell(vb, [&](int i, int j, int k) { active = active || int(cl(i, j, k)) != kAbsent; });
       if (!active) {
+        Uref[l].setVal(0);
+        deficit[l].setVal(0);
         ids.push_back(U.globalIndex(l));
         outByBox.push_back(std::vector<Real>(nc, 0.0));
         exByBox.push_back(std::vector<Real>(nc, 0.0));
@@ -742,9 +759,8 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     // Per-component weights where the phase has them (a fluid's energy by its thermal
     // energy), on the cells and the two ghost layers the gather reads.
     const bool ownWeights = m->weighsComponents();
-    LevelData<D> weights;
+    LevelData<D>& weights = weights_[a];  // kept across steps; read next to deficits only
     if (ownWeights) {
-      weights = LevelData<D>(layout_, nc, 2);
       for (int l = 0; l < frac_.numLocal(); ++l)  // read next to deficits only: none in pure boxes
         if (pure_[l] < 0) m->redistributionWeights(weights[l].box(), Uref[l].constView(), weights[l].view());
     }
