@@ -189,6 +189,13 @@ void CoupledLevel<D>::extendPhases() {
     if (!m) continue;
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const Box<D>& vb = frac_.validBox(l);
+      if (pure_[l] >= 0) {
+        // What extendStates gives in a pure box (no cell within two lacks its phase): its
+        // phase present on the cells grown by 1, the others absent; nothing extended, so
+        // nothing to average or rescale.
+        if (pure_[l] == a) cls_[a][l].setVal(kPresent, grow(vb, 1), 0, 1);
+        continue;
+      }
       extendStates<D>(vb, componentView(frac_[l].constView(), a), m->U()[l].view(), cls_[a][l].view(),
                       m->extension());
       m->afterExtension(l, vb, cls_[a][l].constView());
@@ -490,6 +497,18 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   LevelData<D>& vField = vField_;  // kept across steps; zeroed as a new one would be
   vField.setVal(0);
   for (int l = 0; l < frac_.numLocal(); ++l) {
+    if (pure_[l] >= 0) {
+      // A pure box: its phase's velocity everywhere (eq. 152 with one material; 0 for
+      // vacuum with no material within reach), no star within reach, so the field is that
+      // velocity on the cells grown by 1, as interfaceVelocityField gives it.
+      const MaterialPhase<D>* m = phases_[pure_[l]].material.get();
+      const View out = vField[l].view();
+      forEachCell(grow(frac_.validBox(l), 1), [&](int i, int j, int k) {
+        const materials::Vec3 v = m ? m->velocity(l, i, j, k) : materials::Vec3::Zero();
+        for (int c = 0; c < 3; ++c) out(i, j, k, c) = v(c);
+      });
+      continue;
+    }
     const Box<D> g2 = grow(frac_.validBox(l), 2);
     FArray<D> mf(g2, 1, 0.0), vm(g2, 3, 0.0);
     const View MF = mf.view(), VM = vm.view();
