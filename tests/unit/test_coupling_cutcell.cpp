@@ -263,3 +263,57 @@ TEST_CASE("cut cells: components with weights of their own are shared by them, e
     CHECK(gain == Approx(dM(2, 0, 0, n)).epsilon(16 * kEps));
   }
 }
+
+TEST_CASE("cut cells: openBoxUpdate is hybridUpdate where the phase fills the box and every face is open",
+          "[coupling]") {
+  // A 2D box of random states and fluxes, Λⁿ = Λⁿ⁺¹ = 1, A_d = Δt × the face's area, no
+  // A^B: the pure-box update of the coupled step must give U^ref equal to the hybrid
+  // update's (the same products and sums: exact; == also holds for zeros of either sign)
+  // and no deficit.
+  const Box<2> cells({3, -2}, {12, 9});
+  const std::array<Real, 2> dx = {0.3, 0.2};
+  const Real dt = 0.05;
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<Real> r(-1.5, 1.5);
+  FArray<2> U0(grow(cells, 1), NC), l(grow(cells, 1), 1, 1.0), AB(cells, 1, 0.0), FB(cells, NC, 0.0);
+  forEachCell(U0.box(), [&](int i, int j, int k) {
+    for (int n = 0; n < NC; ++n) U0.view()(i, j, k, n) = r(gen);
+  });
+  std::array<FArray<2>, 2> F, A;
+  std::array<ConstView, 2> fv;
+  std::array<Real, 2> open;
+  for (int d = 0; d < 2; ++d) {
+    const Box<2> faces = surroundingNodes(cells, d);
+    F[d].define(faces, NC);
+    forEachCell(faces, [&](int i, int j, int k) {
+      for (int n = 0; n < NC; ++n) F[d].view()(i, j, k, n) = r(gen);
+    });
+    open[d] = dt * dx[1 - d];
+    A[d].define(faces, 1, open[d]);
+    fv[d] = F[d].view();
+  }
+  CutCellInputs<2> in;
+  in.ncomp = NC;
+  in.U0 = U0.view();
+  for (int d = 0; d < 2; ++d) {
+    in.flux[d] = F[d].view();
+    in.aperture[d] = A[d].view();
+  }
+  in.boundaryFlux = FB.view();
+  in.boundaryAperture = AB.view();
+  in.frac0 = l.view();
+  in.frac1 = l.view();
+  in.dt = dt;
+  in.dx = dx;
+  FArray<2> refH(cells, NC), defH(cells, NC), refO(cells, NC), defO(cells, NC, 7.0);
+  hybridUpdate<2>(cells, in, refH.view(), defH.view());
+  openBoxUpdate<2>(cells, NC, U0.view(), fv, open, dx, refO.view(), defO.view());
+  long differ = 0;
+  forEachCell(cells, [&](int i, int j, int k) {
+    for (int n = 0; n < NC; ++n) {
+      differ += refO.view()(i, j, k, n) != refH.view()(i, j, k, n);
+      differ += defO.view()(i, j, k, n) != 0 || defH.view()(i, j, k, n) != 0;
+    }
+  });
+  CHECK(differ == 0);
+}
