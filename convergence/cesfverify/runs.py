@@ -20,6 +20,19 @@ import tomllib
 _hash_cache = {}
 
 
+def run_deck(cesf, deck, out, sets=()):
+    """One uncached run of `deck` into `out` (`sets`: "key=value" overrides); the run's
+    summary.json and the path of its last plotfile. A failed run raises."""
+    cmd = [cesf, "run", deck, "--out", out, "-q"]
+    for kv in sets:
+        cmd += ["--set", kv]
+    subprocess.run(cmd, check=True)
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    last = sorted(p for p in os.listdir(out) if p.startswith("plt") and p.endswith(".h5"))[-1]
+    return summary, os.path.join(out, last)
+
+
 def file_hash(path):
     """SHA-256 of a file's bytes (cached per process: the binaries are hashed once)."""
     if path not in _hash_cache:

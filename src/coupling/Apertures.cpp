@@ -116,15 +116,6 @@ Real cellEstimate(const ApertureInputs<D>& in, int i, int j, int k, int d, int s
   return cellFaceAperture<D>(p0, p1, d, side, h);
 }
 
-/// Δt × the area of a face normal to d: the aperture of an open face (eq. 6).
-template <int D>
-Real fullAperture(int d, Real dt, const std::array<Real, D>& dx) {
-  Real area = 1;
-  for (int e = 0; e < D; ++e)
-    if (e != d) area *= dx[e];
-  return dt * area;
-}
-
 }  // namespace
 
 template <int D>

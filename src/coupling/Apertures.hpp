@@ -95,6 +95,15 @@ struct ApertureInputs {
 /// on surroundingNodes(cells, d)) into A[d] [time × area], and eq. (47) on the cells into
 /// AB [time × area] and nTilde (3 components; 0 where A^B = 0). Reads the inputs on the
 /// cells grown by 1.
+/// Δt × the area of a face normal to d: the aperture of an open face (eq. 6).
+template <int D>
+Real fullAperture(int d, Real dt, const std::array<Real, D>& dx) {
+  Real area = 1;
+  for (int e = 0; e < D; ++e)
+    if (e != d) area *= dx[e];
+  return dt * area;
+}
+
 template <int D>
 void spaceTimeApertures(const Box<D>& cells, const ApertureInputs<D>& in, const std::array<View, D>& A, View AB,
                         View nTilde);

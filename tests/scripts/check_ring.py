@@ -28,25 +28,16 @@ Writes WORK/ring-measures.json.
 """
 import json
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "convergence"))
 from cesfverify.fields import Plotfile  # noqa: E402
+from cesfverify.runs import run_deck  # noqa: E402
 
 SECTORS = 9
 SUB = 8
-
-
-def run(cesf, deck, out, cells):
-    subprocess.run([cesf, "run", deck, "--out", out, "-q", "--set", f"grid.cells=[{cells},{cells}]",
-                    "--set", f"grid.max_box_size={cells // 2}"], check=True)
-    with open(f"{out}/summary.json") as f:
-        summary = json.load(f)
-    last = sorted(p for p in os.listdir(out) if p.startswith("plt") and p.endswith(".h5"))[-1]
-    return summary, f"{out}/{last}"
 
 
 def sector_measures(path):
@@ -83,7 +74,8 @@ def main():
     ok = True
     results = {}
     for cells in (80, 160):
-        summary, last = run(cesf, deck, f"{work}/ring{cells}", cells)
+        summary, last = run_deck(cesf, deck, f"{work}/ring{cells}",
+                                 [f"grid.cells=[{cells},{cells}]", f"grid.max_box_size={cells // 2}"])
         m = sector_measures(last)
         m["steps"] = summary["steps"]
         m["ledger_residual"] = summary["metrics"]["ledger.residual_max"]

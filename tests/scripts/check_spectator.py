@@ -15,31 +15,19 @@ measured differences are 1e-14 to 2e-12 after 400 steps in 1D and 50 in 2D; an O
 discrepancy of the method would be 1e-2). Also checks the three-phase run's ledger
 (residual below 1e-13: round-off of the sums) and that the vacuum phase was there.
 """
-import json
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "convergence"))
 from cesfverify.fields import Plotfile  # noqa: E402
+from cesfverify.runs import run_deck  # noqa: E402
 
 cesf, deck3, deck2, work, normal, bound = sys.argv[1:7]
-sets = []
-for s in sys.argv[7:]:
-    if s != "--set":
-        sets += ["--set", s]
+sets = [s for s in sys.argv[7:] if s != "--set"]
 n = np.array([float(x) for x in normal.split(",")])
 bound = float(bound)
-
-
-def run(deck, out):
-    subprocess.run([cesf, "run", deck, "--out", out, "-q"] + sets, check=True)
-    with open(f"{out}/summary.json") as f:
-        summary = json.load(f)
-    last = sorted(p for p in os.listdir(out) if p.startswith("plt") and p.endswith(".h5"))[-1]
-    return summary, f"{out}/{last}"
 
 
 def load(path):
@@ -50,8 +38,8 @@ def load(path):
     return pf.data, proj, pf.time
 
 
-s3, p3 = run(deck3, f"{work}/three")
-s2, p2 = run(deck2, f"{work}/two")
+s3, p3 = run_deck(cesf, deck3, f"{work}/three", sets)
+s2, p2 = run_deck(cesf, deck2, f"{work}/two", sets)
 a, proj, ta = load(p3)
 b, _, tb = load(p2)
 ok = True

@@ -1,0 +1,323 @@
+#pragma once
+/// \file CoupledLevelStagesImpl.hpp
+/// \brief The stages of the coupled step that CoupledLevel<D>::advance calls
+/// (CoupledLevel.hpp): the boxes far from interfaces, the classes and extended states
+/// (§4.1, §6.2.4), the interface problems of the mixed cells (§5.3), the extended
+/// velocities' correction (eqs. 50–52) and the missing F^B (§6.2.2). Included by
+/// CoupledLevelImpl.hpp.
+
+#include "coupling/CoupledLevelImpl.hpp"
+
+namespace cesf::coupling {
+
+template <int D>
+void CoupledLevel<D>::findPureBoxes() {
+  const int N = numPhases();
+  // Step 1. Each box's own verdict: the phase whose fraction is 1 in all its cells (+1), or 0.
+  std::vector<long> uniform(static_cast<std::size_t>(layout_.size()), 0);
+  for (int l = 0; l < frac_.numLocal(); ++l) {
+    const ConstView L = frac_[l].constView();
+    int a = -1;
+    for (int q = 0; q < N && a < 0; ++q) {
+      bool all = true;
+      forEachCell(frac_.validBox(l), [&](int i, int j, int k) { all = all && L(i, j, k, q) == 1; });
+      if (all) a = q;
+    }
+    uniform[static_cast<std::size_t>(frac_.globalIndex(l))] = a + 1;
+  }
+  mpi::allSumInts(uniform);
+  // Step 2. A box is pure when every box within the margin (and its periodic images) is
+  // uniform in the same phase. Beyond a non-periodic boundary the ghosts are images of
+  // cells within the margin, which the boxes inside already cover.
+  const Box<D>& dom = layout_.domain().box();
+  pure_.assign(static_cast<std::size_t>(frac_.numLocal()), -1);
+  for (int l = 0; l < frac_.numLocal(); ++l) {
+    const long mine = uniform[static_cast<std::size_t>(frac_.globalIndex(l))];
+    if (mine == 0) continue;
+    const Box<D> reach = grow(frac_.validBox(l), pureMargin_);
+    bool ok = true;
+    const int nShift = D == 1 ? 3 : (D == 2 ? 9 : 27);
+    for (int s = 0; s < nShift && ok; ++s) {
+      IntVect<D> sh;
+      int code = s;
+      bool skip = false;
+      for (int d = 0; d < D; ++d) {
+        const int o = code % 3 - 1;
+        code /= 3;
+        if (o != 0 && !layout_.domain().isPeriodic(d)) skip = true;
+        sh[d] = o * dom.size(d);
+      }
+      if (skip) continue;
+      const Box<D> r = shift(reach, sh);
+      for (int b = 0; b < layout_.size() && ok; ++b)
+        if (uniform[static_cast<std::size_t>(b)] != mine && layout_.box(b).intersects(r)) ok = false;
+    }
+    if (ok) pure_[static_cast<std::size_t>(l)] = static_cast<int>(mine - 1);
+  }
+}
+
+template <int D>
+void CoupledLevel<D>::extendPhases() {
+  for (int a = 0; a < numPhases(); ++a) {
+    MaterialPhase<D>* m = phases_[a].material.get();
+    cls_[a].setVal(kAbsent);
+    if (!m) continue;
+    for (int l = 0; l < frac_.numLocal(); ++l) {
+      const Box<D>& vb = frac_.validBox(l);
+      if (pure_[l] >= 0) {
+        // What extendStates gives in a pure box (no cell within two lacks its phase): its
+        // phase present on the cells grown by 1, the others absent; nothing extended, so
+        // nothing to average or rescale.
+        if (pure_[l] == a) cls_[a][l].setVal(kPresent, grow(vb, 1), 0, 1);
+        continue;
+      }
+      extendStates<D>(vb, componentView(frac_[l].constView(), a), m->U()[l].view(), cls_[a][l].view(),
+                      m->extension());
+      m->afterExtension(l, vb, cls_[a][l].constView());
+    }
+    // The classes and the extended states of the neighbours' cells, and the physical
+    // boundaries (the classes mirror as scalars).
+    cls_[a].exchange();
+    oneBC_.fill(cls_[a]);
+    m->fillGhosts();
+  }
+}
+
+template <int D>
+void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes, Real dt) {
+  const int N = numPhases();
+  vInterface_.setVal(0);
+  normal_.setVal(0);
+  hasStar_.setVal(0);
+  spreads_.setVal(0);
+  for (int a = 0; a < N; ++a)
+    if (phases_[a].material) {
+      fB_[a].setVal(0);
+      hasFB_[a].setVal(0);
+    }
+  long count = 0, sep = 0;
+  // Full and empty as eq. (27) counts them (within ε of 1 and 0), so that fractions a
+  // rounding away from 0 or 1 (an initial plane on a face) still see the face.
+  const Real eps = std::max(vof_.options().floor, Real(64) * std::numeric_limits<Real>::epsilon());
+  auto full = [&](Real x) { return x >= 1 - eps; };
+  auto empty = [&](Real x) { return x <= eps; };
+  /// An interface problem of a cell: phases a < b, the normal out of a.
+  struct Pair {
+    int a = 0, b = 0;
+    materials::Vec3 n = materials::Vec3::Zero();
+  };
+  hydro::collectively([&] {
+  for (int l = 0; l < frac_.numLocal(); ++l) {
+    if (pure_[l] >= 0) continue;  // every cell full, its face neighbours too: no interface
+    const ConstView L = frac_[l].constView();
+    std::array<ConstView, kMaxPhases> P;
+    for (std::size_t q = 0; q < planes[l].planes.size(); ++q) P[q] = planes[l].planes[q].constView();
+    const View vi = vInterface_[l].view(), hs = hasStar_[l].view(), nv = normal_[l].view(), sp = spreads_[l].view();
+    // The outward plane normal of phase a (N = 2: phase 0's planes, negated for phase 1).
+    auto planeNormal = [&](int a, int i, int j, int k) {
+      materials::Vec3 n = materials::Vec3::Zero();
+      const int q = planeSet(a);
+      const Real sg = N == 2 && a == 1 ? -1 : 1;
+      for (int d = 0; d < D; ++d) n(d) = sg * P[q](i, j, k, d);
+      return n;
+    };
+    forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
+      // Step 1. The cell's pairs of phases and their normals (out of the first of each):
+      // in a mixed cell from the tⁿ planes; in a cell full of phase c whose face is the
+      // interface (a face neighbour lacks c), the sum of the outward face normals toward
+      // the neighbours without c — the cell's own and the other phase's extended state
+      // meet there.
+      std::array<Pair, kMaxPhases> pairs;
+      int np = 0;
+      std::array<int, kMaxPhases> pairOf;  // the pair whose problem gives phase a its F^B
+      pairOf.fill(-1);
+      int c = -1;
+      for (int a = 0; a < N && c < 0; ++a)
+        if (full(L(i, j, k, a))) c = a;
+      if (c >= 0) {
+        materials::Vec3 n = materials::Vec3::Zero();
+        std::array<Real, kMaxPhases> w{};
+        for (int d = 0; d < D; ++d)
+          for (int s = -1; s <= 1; s += 2) {
+            const int in = i + s * (d == 0), jn = j + s * (d == 1), kn = k + s * (d == 2);
+            if (!empty(L(in, jn, kn, c))) continue;
+            n(d) += s;
+            for (int b = 0; b < N; ++b)
+              if (b != c) w[b] += L(in, jn, kn, b);
+          }
+        if (!(n.norm() > 0)) return;  // no interface here
+        int o = -1;
+        for (int b = 0; b < N; ++b)
+          if (b != c && (o < 0 || w[b] > w[o])) o = b;
+        pairs[np++] = Pair{std::min(c, o), std::max(c, o), c < o ? n : materials::Vec3(-n)};
+        pairOf[c] = pairOf[o] = 0;
+      } else {
+        // The present phases, largest fraction first (ties by number).
+        std::array<int, kMaxPhases> order{};
+        int no = 0;
+        for (int a = 0; a < N; ++a)
+          if (!empty(L(i, j, k, a))) order[no++] = a;
+        if (no < 2) return;
+        std::stable_sort(order.begin(), order.begin() + no,
+                         [&](int x, int y) { return L(i, j, k, x) > L(i, j, k, y); });
+        auto addPair = [&](int x, int y) {
+          const int a = std::min(x, y), b = std::max(x, y);
+          for (int q = 0; q < np; ++q)
+            if (pairs[q].a == a && pairs[q].b == b) return q;
+          materials::Vec3 n = planeNormal(a, i, j, k);
+          if (N > 2) {  // the mean of a's outward and b's inward unit normals
+            materials::Vec3 nb = planeNormal(b, i, j, k);
+            if (n.norm() > 0) n.normalize();
+            if (nb.norm() > 0) nb.normalize();
+            n -= nb;
+          }
+          if (!(n.norm() > 0)) return -1;  // no plane (§6.2.2's estimate)
+          pairs[np] = Pair{a, b, n};
+          return np++;
+        };
+        if (addPair(order[0], order[1]) != 0) return;
+        for (int q = 0; q < no; ++q) pairOf[order[q]] = addPair(order[q], q == 0 ? order[1] : order[0]);
+      }
+      for (int q = 0; q < np; ++q) {
+        const Pair& pr = pairs[q];
+        const materials::Vec3 n = pr.n.normalized();
+        const Mat3 R = interfaceRotation(n);
+        // Step 2. The two sides in the frame, the interface problem (§5.3).
+        auto sideOf = [&](int a) {
+          const MaterialPhase<D>* m = phases_[a].material.get();
+          return m ? m->side(l, i, j, k, R, n, dt) : (phases_[a].rigid ? rigidSide(0) : vacuumSide());
+        };
+        const std::array<InterfaceSide, 2> side = {sideOf(pr.a), sideOf(pr.b)};
+        const InterfaceStar st = solveInterface(side[0], side[1], options_.contact);
+        if (q == 0) {
+          // Step 3. The cell's interface velocity (eq. 153; separated sides: their
+          // mass-weighted mean) from its first pair.
+          ++count;
+          sep += st.separated;
+          const materials::Vec3 vg = fromFrame(R, st.separated ? massWeightedVelocity(st) : interfaceVelocity(st));
+          for (int e = 0; e < 3; ++e) {
+            vi(i, j, k, e) = vg(e);
+            nv(i, j, k, e) = n(e);
+          }
+          hs(i, j, k) = 1;
+          // The neighbourhood rule where the star state has matter on each material side
+          // and the sides hold together (InterfaceVelocityRule).
+          const bool dense = (!phases_[pr.a].material || st.rhoL > 0) && (!phases_[pr.b].material || st.rhoR > 0);
+          sp(i, j, k) = options_.interfaceVelocity == InterfaceVelocityRule::Neighbourhood && dense && !st.separated;
+        }
+        // Step 4. Each material side's F^B (eq. 151) with the normal out of its phase.
+        const materials::Vec3 t = tractionFromFrame(R, st.t);
+        for (int e = 0; e < 2; ++e) {
+          const int a = e == 0 ? pr.a : pr.b;
+          const MaterialPhase<D>* m = phases_[a].material.get();
+          if (!m || pairOf[a] != q) continue;
+          const Real sg = e == 0 ? 1 : -1;
+          Real F[64];
+          m->boundaryFlux(l, i, j, k, side[e], R, sg * n, sg * t, fromFrame(R, e == 0 ? st.vL : st.vR),
+                          e == 0 ? st.cL : st.cR, F);
+          const View fb = fB_[a][l].view();
+          for (int cc = 0; cc < m->nComp(); ++cc) fb(i, j, k, cc) = F[cc];
+          hasFB_[a][l].view()(i, j, k) = 1;
+        }
+      }
+    });
+  }
+  });
+  interfaces_ = mpi::allSumInt(count);
+  separated_ = mpi::allSumInt(sep);
+  vInterface_.exchange();
+  vectorBC_.fill(vInterface_);
+  normal_.exchange();
+  vectorBC_.fill(normal_);
+  hasStar_.exchange();
+  oneBC_.fill(hasStar_);
+  spreads_.exchange();
+  oneBC_.fill(spreads_);
+  // (F^B and its flags get their ghosts in closeApertures, after the cells it adds.)
+}
+
+template <int D>
+void CoupledLevel<D>::correctExtendedVelocities() {
+  for (int a = 0; a < numPhases(); ++a) {
+    MaterialPhase<D>* m = phases_[a].material.get();
+    if (!m) continue;
+    hydro::collectively([&] {
+      for (int l = 0; l < frac_.numLocal(); ++l) {
+        // Eq. (50) in the interface cells: Δv = [n·(v^interface − v)] n with this phase's
+        // own (or extended) velocity v there.
+        const Box<D> g2 = grow(frac_.validBox(l), 2);
+        FArray<D> dv(g2, 3, 0.0);
+        const View DV = dv.view();
+        const ConstView hs = hasStar_[l].constView(), vi = vInterface_[l].constView(), nv = normal_[l].constView();
+        const ConstView cl = cls_[a][l].constView();
+        forEachCell(g2, [&](int i, int j, int k) {
+          if (!(hs(i, j, k) > 0) || int(cl(i, j, k)) == kAbsent) return;
+          const materials::Vec3 n(nv(i, j, k, 0), nv(i, j, k, 1), nv(i, j, k, 2));
+          const materials::Vec3 d = n.dot(materials::Vec3(vi(i, j, k, 0), vi(i, j, k, 1), vi(i, j, k, 2)) -
+                                          m->velocity(l, i, j, k)) * n;
+          for (int c = 0; c < 3; ++c) DV(i, j, k, c) = d(c);
+        });
+        // Eqs. (51)–(52) on the extended cells (ρ and the internal energy kept).
+        correctExtendedVelocity<D>(frac_.validBox(l), cls_[a][l].constView(), dv.view(), hasStar_[l].constView(),
+                                   m->U()[l].view(), 1, 4);
+      }
+    });
+    m->fillGhosts();
+  }
+}
+
+template <int D>
+template <class Apertures, class Planes>
+void CoupledLevel<D>::closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1,
+                                     const LevelData<D>& frac0) {
+  const int N = numPhases();
+  hydro::collectively([&] {
+  for (int a = 0; a < N; ++a) {
+    MaterialPhase<D>* m = phases_[a].material.get();
+    if (!m) continue;
+    const int nc = m->nComp();
+    for (int l = 0; l < frac_.numLocal(); ++l) {
+      if (pure_[l] >= 0) continue;  // A^B = 0
+      const ConstView ab = aps[a][l].AB.view(), nt = aps[a][l].nT.view();
+      const ConstView L0 = frac0[l].constView(), L1 = frac_[l].constView();
+      const ConstView p0 = planes0[l].planes[planeSet(a)].constView(), p1 = planes1[l].planes[planeSet(a)].constView();
+      auto plane = [&](ConstView p, int i, int j, int k) {
+        bool any = false;
+        for (int d = 0; d < D; ++d) any = any || p(i, j, k, d) != 0;
+        return any;
+      };
+      const View hv = hasFB_[a][l].view(), fv = fB_[a][l].view();
+      Real F[64];
+      forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
+        if (ab(i, j, k) == 0 || hv(i, j, k) != 0) return;
+        const materials::Vec3 n(nt(i, j, k, 0), nt(i, j, k, 1), nt(i, j, k, 2));  // out of phase a (eq. 47)
+        // A cell the apertures count as full (no plane at either time, Λⁿ + Λⁿ⁺¹ ≥ 1), or
+        // nearly full at both times (another phase's sliver of at most kSliver arriving
+        // or leaving): its apertures fail to close because eq. (42) averaged a face with
+        // a cut neighbour's estimate, or by the sliver's share; its own state's flux
+        // through ñ closes them (a uniform state stays uniform; a sliver's own interface
+        // problem would differ from it by the sliver's share). Left to the neighbours'
+        // mean (Step 5c) such a cell took, next to the can's detonation front, a shocked
+        // cut cell's traction on its cold explosive, whose internal energy went negative.
+        constexpr Real kSliver = 1e-3;
+        const bool full = L0(i, j, k, a) + L1(i, j, k, a) >= 1 && !plane(p0, i, j, k) && !plane(p1, i, j, k);
+        const bool nearlyFull = L0(i, j, k, a) >= 1 - kSliver && L1(i, j, k, a) >= 1 - kSliver;
+        if (!full && !nearlyFull) return;
+        m->ownFlux(l, i, j, k, n, F);
+        for (int c = 0; c < nc; ++c) fv(i, j, k, c) = F[c];
+        hv(i, j, k) = 3;  // not an interface's F^B: not averaged by the neighbours' estimates
+      });
+    }
+  }
+  });
+  // Neighbours' F^B for the estimate of §6.2.2; none beyond the physical boundaries
+  // (hasFB stays 0 in those ghosts: an F^B there would be a mirror image's, and F^B's
+  // ghosts are not filled by the boundary conditions).
+  for (int a = 0; a < N; ++a)
+    if (phases_[a].material) {
+      fB_[a].exchange();
+      hasFB_[a].exchange();
+    }
+}
+
+}  // namespace cesf::coupling
