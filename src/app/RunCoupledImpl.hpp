@@ -153,6 +153,7 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   co.vof.reconstruction = &interface::interfaceReconstruction(deck.getString("coupled.interface_reconstruction"));
   co.contact = deck.getString("coupled.contact") == "slip" ? coupling::SolidContact::Slip : coupling::SolidContact::Stick;
   co.velocityCorrection = deck.getBool("coupled.velocity_correction");
+  co.phaseVelocities = deck.getBool("coupled.phase_velocities");
   co.curlDiffusion = deck.getReal("coupled.curl_diffusion");
   co.interfaceVelocity = deck.getString("coupled.interface_velocity") == "cells" ? coupling::InterfaceVelocityRule::Cells
                                                                                  : coupling::InterfaceVelocityRule::Neighbourhood;

@@ -42,6 +42,12 @@ void registerCoupledKeys(io::Schema& s) {
                          "velocities by eq. 28; docs/method.md)")
             .byDefault(std::string("neighbourhood"))
             .oneOf({"neighbourhood", "cells"}));
+  c.add(KeySpec::boolean("phase_velocities",
+                          "three or more phases: where vacuum meets two materials in a cell, each material whose "
+                          "interface problem there is not with the vacuum moves its fraction with the velocity of its "
+                          "own problem against the vacuum, not the cell's one velocity (a gas sliding over a solid "
+                          "fills the vacuum between them at its front's speed; docs/method.md)")
+            .byDefault(true));
   c.add(KeySpec::real("curl_diffusion", "nu of a solid phase's correction g <- g - nu h^2 curl(curl g^T) after each "
                                         "step in 2D and 3D (§6.2.3, as solid.curl_diffusion), in the cells whose "
                                         "neighbourhood is all solid; 0 turns it off")

@@ -229,6 +229,12 @@ struct CoupledOptions {
   SolidContact contact = SolidContact::Stick;  ///< two solids: eq. (132) or (131)
   bool velocityCorrection = false;             ///< eqs. (50)–(52) on the extended states
   InterfaceVelocityRule interfaceVelocity = InterfaceVelocityRule::Neighbourhood;
+  /// N > 2: in a cell where vacuum meets two or more materials, each material whose
+  /// interface problem is not the one with the vacuum moves its fraction with the velocity
+  /// of its own problem against the vacuum (VofAdvection's per-phase fields), not with the
+  /// cell's one velocity: a gas sliding over a solid then fills the vacuum between them
+  /// at its front's speed instead of being held at the solid's (docs/method.md).
+  bool phaseVelocities = true;
   /// ν of a solid phase's ∇×gᵀ correction after each step in 2D and 3D (§6.2.3,
   /// solid/CurlCorrection.hpp), in the cells whose neighbourhood is all solid; 0 turns it off.
   Real curlDiffusion = 0.1;
@@ -304,6 +310,9 @@ class CoupledLevel {
   LevelData<D> normal_;                  ///< the cell's interface normal (sign: of its first pair) where solved
   LevelData<D> hasStar_;                 ///< 1 where an interface problem was solved
   LevelData<D> spreads_;                 ///< 1 where its velocity also fills the face neighbours
+  /// N > 2 (options_.phaseVelocities): per phase a, components 3a..3a+2 its own velocity
+  /// against the vacuum where hasPhaseV_(a) = 1 (a cell of vacuum and ≥ 2 materials).
+  LevelData<D> phaseV_, hasPhaseV_;
   std::vector<LevelData<D>> fB_;         ///< F^B per material phase where solved
   std::vector<LevelData<D>> hasFB_;      ///< 1 where phase a's F^B was solved
   std::vector<std::vector<Real>> outflow_, exchange_;

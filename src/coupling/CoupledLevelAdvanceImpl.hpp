@@ -75,6 +75,53 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     fv[l].define(grow(frac_.validBox(l), 1));
     advection::averageToFaces<D>(vField[l], 0, fv[l]);
   }
+  // Step 4b. N > 2: the fields of the phases that move apart from the cell's one velocity
+  // where vacuum meets two materials (solveInterfaces, Step 5): the shared field with
+  // their own velocity in those cells, averaged to the faces the same way (eq. 28); a box
+  // whose faces they leave unchanged uses the shared faces.
+  std::vector<LevelData<D>> phaseField(static_cast<std::size_t>(N));
+  std::vector<typename interface::VofAdvection<D>::FaceVelocities> phaseFv(static_cast<std::size_t>(N));
+  typename interface::VofAdvection<D>::PhaseFaceVelocities phaseU;
+  bool anyOwn = false;
+  if (N > 2 && options_.phaseVelocities) {
+    phaseU.assign(static_cast<std::size_t>(N),
+                  std::vector<const advection::FaceVelocity<D>*>(static_cast<std::size_t>(frac_.numLocal()), nullptr));
+    for (int a = 0; a < N; ++a) {
+      long own = 0;
+      for (int l = 0; l < frac_.numLocal(); ++l) {
+        const ConstView hp = hasPhaseV_[l].constView();
+        forEachCell(frac_.validBox(l), [&](int i, int j, int k) { own += hp(i, j, k, a) > 0; });
+      }
+      if (mpi::allSumInt(own) == 0) continue;
+      LevelData<D>& pf = phaseField[a];
+      pf = LevelData<D>(layout_, 3, 2);
+      for (int l = 0; l < frac_.numLocal(); ++l) {
+        pf[l].copy(vField[l], vField[l].box(), 0, 0, 3);
+        const View P = pf[l].view();
+        const ConstView hp = hasPhaseV_[l].constView(), pv = phaseV_[l].constView();
+        forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
+          if (hp(i, j, k, a) > 0)
+            for (int e = 0; e < 3; ++e) P(i, j, k, e) = pv(i, j, k, 3 * a + e);
+        });
+      }
+      pf.exchange();
+      vectorBC_.fill(pf);
+      phaseFv[a].resize(static_cast<std::size_t>(frac_.numLocal()));
+      for (int l = 0; l < frac_.numLocal(); ++l) {
+        bool differs = false;
+        const ConstView P = pf[l].constView(), V = vField[l].constView();
+        // (the faces of the valid cells grown by 1 average the cells grown by 2)
+        forEachCell(grow(frac_.validBox(l), 2), [&](int i, int j, int k) {
+          for (int e = 0; e < 3; ++e) differs = differs || P(i, j, k, e) != V(i, j, k, e);
+        });
+        if (!differs) continue;
+        phaseFv[a][l].define(grow(frac_.validBox(l), 1));
+        advection::averageToFaces<D>(pf[l], 0, phaseFv[a][l]);
+        phaseU[a][l] = &phaseFv[a][l];
+        anyOwn = true;
+      }
+    }
+  }
   LevelData<D>& frac0 = frac0_;  // kept across steps, every value copied
   for (int l = 0; l < frac_.numLocal(); ++l) frac0[l].copy(frac_[l], frac_[l].box(), 0, 0, N);
   // With more than two phases eq. (26) needs each phase's modulus M (eqs. 154–156) where
@@ -99,7 +146,9 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   // A rigid wall at rest does not move: the fractions stay (the interface velocity at
   // its faces is 0 by eq. 153, but eq. 28 would average in the fluid's).
   const bool wall = phases_[0].rigid || phases_[1].rigid;
-  if (!wall) rep.vof = vof_.advance(frac_, dt, fv, planes0, N > 2 ? &moduli : nullptr);  // the tⁿ planes of Step 3
+  if (!wall)  // the tⁿ planes of Step 3
+    rep.vof = anyOwn ? vof_.advance(frac_, dt, fv, planes0, &moduli, phaseU)
+                     : vof_.advance(frac_, dt, fv, planes0, N > 2 ? &moduli : nullptr);
   timers_.vof += sw.lap();
   const auto planes1 = vof_.planesOfLevel(frac_, 1);  // (fills the fractions' ghosts)
   timers_.planes += sw.lap();
@@ -143,7 +192,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       ai.planes1 = N == 2 && a == 1 ? neg1.view() : planes1[l].planes[q].view();
       ai.frac0 = componentView(frac0[l].constView(), a);
       ai.frac1 = componentView(frac_[l].constView(), a);
-      ai.velocity0 = vField[l].constView();
+      ai.velocity0 = phaseField[a].numLocal() > 0 ? phaseField[a][l].constView() : vField[l].constView();
       ai.dt = dt;
       ai.dx = dx;
       ai.domain = layout_.domain().box();

@@ -134,6 +134,10 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::vector<CoupledPha
   normal_ = LevelData<D>(layout, 3, 2);
   hasStar_ = LevelData<D>(layout, 1, 3);
   spreads_ = LevelData<D>(layout, 1, 3);
+  if (N > 2 && options_.phaseVelocities) {
+    phaseV_ = LevelData<D>(layout, 3 * N, 0);
+    hasPhaseV_ = LevelData<D>(layout, N, 0);
+  }
 }
 
 template <int D>

@@ -95,6 +95,8 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
       fB_[a].setVal(0);
       hasFB_[a].setVal(0);
     }
+  const bool hasPhaseV = N > 2 && options_.phaseVelocities;
+  if (hasPhaseV) hasPhaseV_.setVal(0);
   long count = 0, sep = 0;
   // Full and empty as eq. (27) counts them (within ε of 1 and 0), so that fractions a
   // rounding away from 0 or 1 (an initial plane on a face) still see the face.
@@ -219,6 +221,37 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
           for (int cc = 0; cc < m->nComp(); ++cc) fb(i, j, k, cc) = F[cc];
           hasFB_[a][l].view()(i, j, k) = 1;
         }
+      }
+      // Step 5. N > 2, vacuum and two or more materials in the cell: each material whose
+      // problem above was not with the vacuum gets its own velocity for the fractions'
+      // advection, that of its problem against the vacuum (its front's speed) — one cell
+      // velocity would hold, e.g., a gas sliding over a solid at the solid's speed, the
+      // vacuum between them trapped (CoupledOptions::phaseVelocities).
+      if (c >= 0 || !hasPhaseV) return;
+      int vac = -1, materials = 0;
+      for (int a = 0; a < N; ++a) {
+        if (empty(L(i, j, k, a))) continue;
+        if (!phases_[a].material && !phases_[a].rigid) vac = a;
+        if (phases_[a].material) ++materials;
+      }
+      if (vac < 0 || materials < 2) return;
+      const View pv = phaseV_[l].view(), hp = hasPhaseV_[l].view();
+      for (int a = 0; a < N; ++a) {
+        const MaterialPhase<D>* m = phases_[a].material.get();
+        if (!m || empty(L(i, j, k, a))) continue;
+        if (pairOf[a] >= 0 && (pairs[pairOf[a]].a == vac || pairs[pairOf[a]].b == vac)) continue;
+        materials::Vec3 n = planeNormal(a, i, j, k), nv = planeNormal(vac, i, j, k);
+        if (n.norm() > 0) n.normalize();
+        if (nv.norm() > 0) nv.normalize();
+        n -= nv;  // the mean of a's outward and the vacuum's inward normals, as above
+        if (!(n.norm() > 0)) continue;
+        n.normalize();
+        const Mat3 R = interfaceRotation(n);
+        const InterfaceSide side = m->side(l, i, j, k, R, n, dt);
+        const InterfaceStar st = solveInterface(side, vacuumSide(), options_.contact);  // n: from a into the vacuum
+        const materials::Vec3 vg = fromFrame(R, st.separated ? massWeightedVelocity(st) : interfaceVelocity(st));
+        for (int e = 0; e < 3; ++e) pv(i, j, k, 3 * a + e) = vg(e);
+        hp(i, j, k, a) = 1;
       }
     });
   }

@@ -107,6 +107,18 @@ class VofAdvection {
   VofStepStats advance(LevelData<D>& frac, Real dt, const FaceVelocities& u, const std::vector<Planes>& planes0,
                        const LevelData<D>* moduli = nullptr);
 
+  /// Per phase and local box, face velocities of that phase's own, or null where the
+  /// phase moves with the shared field `u` (N > 2 only).
+  using PhaseFaceVelocities = std::vector<std::vector<const advection::FaceVelocity<D>*>>;
+  /// The same with N > 2 phases of which some move, in some boxes, with face velocities of
+  /// their own (`phaseU[a][l]` non-null): phase a's 𝒱^a and the total 𝒱^tot of its
+  /// eq. 24 are then the flux volumes of its own field, so that a cell's phases need not
+  /// share one velocity (three phases whose interfaces move apart); eq. 26 then restores
+  /// Σ_α Λ^α = 1 (vacuum, modulus 0, taking the whole defect). With every entry null it
+  /// is advance(frac, dt, u, planes0, moduli) bit for bit.
+  VofStepStats advance(LevelData<D>& frac, Real dt, const FaceVelocities& u, const std::vector<Planes>& planes0,
+                       const LevelData<D>* moduli, const PhaseFaceVelocities& phaseU);
+
   const VofOptions& options() const { return opt_; }
 
  private:
@@ -118,7 +130,7 @@ class VofAdvection {
   Real stableRate(LevelData<D>& frac, const std::vector<FArray<D>>& near, const VelocityOf& u) const;
   std::vector<FArray<D>> cellsNearInterfaces(LevelData<D>& frac) const;
   VofStepStats advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& u, const LevelData<D>* moduli,
-                           const std::vector<Planes>* planes0 = nullptr);
+                           const std::vector<Planes>* planes0 = nullptr, const PhaseFaceVelocities* phaseU = nullptr);
   advection::FaceVelocityCache<D>& cache();
 
   const PhysBC<D>& bc_;

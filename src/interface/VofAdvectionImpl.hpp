@@ -139,8 +139,29 @@ VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVel
 }
 
 template <int D>
+VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVelocities& u,
+                                      const std::vector<Planes>& planes0, const LevelData<D>* moduli,
+                                      const PhaseFaceVelocities& phaseU) {
+  CESF_REQUIRE(static_cast<int>(phaseU.size()) == frac.nComp(), "VofAdvection::advance: one entry per phase in phaseU");
+  for (const auto& pu : phaseU) {
+    CESF_REQUIRE(static_cast<int>(pu.size()) == frac.numLocal(), "VofAdvection::advance: phaseU: one entry per local box");
+    for (int l = 0; l < frac.numLocal(); ++l)
+      CESF_REQUIRE(!pu[l] || frac.nComp() > 2, "VofAdvection::advance: a phase's own velocities need N > 2 phases");
+    for (int l = 0; l < frac.numLocal(); ++l)
+      CESF_REQUIRE(!pu[l] || pu[l]->cells().contains(grow(frac.validBox(l), 1)),
+                   "VofAdvection::advance: a phase's face velocities must cover the valid cells grown by 1");
+  }
+  for (int l = 0; l < frac.numLocal(); ++l)
+    for (const auto& p : planes0[l].planes)
+      CESF_REQUIRE(p.box() == grow(frac.validBox(l), 1), "VofAdvection::advance: planes0 must be planesOfLevel(frac, 1)");
+  CESF_REQUIRE(static_cast<int>(u.size()) == frac.numLocal() && static_cast<int>(planes0.size()) == frac.numLocal(),
+               "VofAdvection::advance: one FaceVelocity and one set of planes per local box");
+  return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli, &planes0, &phaseU);
+}
+
+template <int D>
 VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& uOf, const LevelData<D>* moduli,
-                                          const std::vector<Planes>* planes0) {
+                                          const std::vector<Planes>* planes0, const PhaseFaceVelocities* phaseU) {
   CESF_REQUIRE(frac.ghost().min() >= ghostWidth(), "VofAdvection::advance: the fractions have too few ghost cells");
   CESF_REQUIRE(frac.nComp() >= 2, "VofAdvection::advance: needs at least two phases");
   const int nPh = frac.nComp();
@@ -155,6 +176,7 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
   long mixed = 0;
   Planes own;
   std::array<FArray<D>, D> flux;
+  std::vector<std::array<FArray<D>, D>> phaseFlux;  // the phases' own (phaseU)
   std::vector<Real> lt(nPh), lm(nPh);
   for (int l = 0; l < frac.numLocal(); ++l) {
     const Box<D>& vb = frac.validBox(l);
@@ -185,25 +207,50 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
       if (flux[d].box() != faces || flux[d].nComp() != nq + 1) flux[d].define(faces, nq + 1);
       vofFaceFluxes<D>(d, faces, in, flux[d]);
     }
+    // The phases with velocities of their own in this box: their fluxes (the phase's
+    // component and the total) with their own field, the same planes.
+    std::vector<char> own(static_cast<std::size_t>(nPh), 0);
+    if (phaseU)
+      for (int a = 0; a < nPh; ++a) {
+        const advection::FaceVelocity<D>* pu = (*phaseU)[a][l];
+        if (!pu) continue;
+        own[a] = 1;
+        if (static_cast<int>(phaseFlux.size()) < nPh) phaseFlux.resize(static_cast<std::size_t>(nPh));
+        VofFluxInput<D> pin = in;
+        pin.u = pu->views();
+        for (int d = 0; d < D; ++d) {
+          const Box<D> faces = surroundingNodes(vb, d);
+          FArray<D>& pf = phaseFlux[a][d];
+          if (pf.box() != faces || pf.nComp() != nq + 1) pf.define(faces, nq + 1);
+          vofFaceFluxes<D>(d, faces, pin, pf);
+        }
+      }
     // Step 4. The update of every valid cell: eq. 24, eq. 26 (eq. 25 is its 1 − ΣΛ̃),
     // eq. 27.
     const View L = frac[l].view();
     std::array<ConstView, D> F;
     for (int d = 0; d < D; ++d) F[d] = flux[d].view();
+    std::vector<std::array<ConstView, D>> PF(static_cast<std::size_t>(nPh));
+    for (int a = 0; a < nPh; ++a)
+      if (own[a])
+        for (int d = 0; d < D; ++d) PF[a][d] = phaseFlux[a][d].view();
     Real floored = 0;
     const ConstView M = moduli ? ConstView((*moduli)[l].view()) : ConstView();
     const ConstView act = active_.view();
     forEachCell(vb, [&](int i, int j, int k) {
       if (act(i, j, k) == 0) return;  // carried exactly: Λ unchanged
       const int c[3] = {i, j, k};
-      auto net = [&](int comp) {  // Σ_d (𝒱(lo face) − 𝒱(hi face)) of flux component comp
+      // Σ_d (𝒱(lo face) − 𝒱(hi face)) of flux component comp, of the shared fluxes or
+      // (G = PF[a]) of phase a's own.
+      auto netOf = [&](const std::array<ConstView, D>& G, int comp) {
         Real s = 0;
         for (int d = 0; d < D; ++d) {
           const int h[3] = {c[0] + (d == 0), c[1] + (d == 1), c[2] + (d == 2)};
-          s += F[d](i, j, k, comp) - F[d](h[0], h[1], h[2], comp);
+          s += G[d](i, j, k, comp) - G[d](h[0], h[1], h[2], comp);
         }
         return s;
       };
+      auto net = [&](int comp) { return netOf(F, comp); };
       const Real den = vol + net(nq);  // eq. 24, denominator
       if (nPh == 2) {
         const Real l0 = (vol * L(i, j, k, 0) + net(0)) / den;  // eq. 24
@@ -212,7 +259,9 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
       } else {
         Real sum = 0, inv = 0, soft = 0;
         for (int a = 0; a < nPh; ++a) {
-          lt[a] = (vol * L(i, j, k, a) + net(a)) / den;  // eq. 24
+          // Eq. 24 (a phase with its own field: its own 𝒱^a and 𝒱^tot).
+          lt[a] = own[a] ? (vol * L(i, j, k, a) + netOf(PF[a], a)) / (vol + netOf(PF[a], nq))
+                         : (vol * L(i, j, k, a) + net(a)) / den;
           sum += lt[a];
           const Real m = moduli ? M(i, j, k, a) : Real(1);
           if (m == 0) soft += lt[a];  // vacuum: no resistance to compression

@@ -192,6 +192,15 @@ add_test(NAME coupled_copper_ring_orientation
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_ring.py $<TARGET_FILE:cesf>
           ${CMAKE_SOURCE_DIR}/verification/three-phase/copper-ring.toml ${CMAKE_BINARY_DIR}/test-copper-ring)
 set_tests_properties(coupled_copper_ring_orientation PROPERTIES TIMEOUT 300)
+# The triple junction (gas, copper, vacuum) for 1000 steps, every state admissible and the
+# ledger balanced (both checked by the run). With one velocity per cell the vacuum between
+# the copper and the gas sliding over it stayed trapped and the copper was compressed
+# until step 414 failed; with the phases' own velocities there (coupled.phase_velocities)
+# it runs 1417 steps (verification/three-phase/README.md).
+add_test(NAME coupled_triple_junction_1000_steps
+  COMMAND $<TARGET_FILE:cesf> run ${CMAKE_SOURCE_DIR}/verification/three-phase/triple-junction.toml
+          --set run.max_steps=1000 --set output.plot_interval=1000 --out ${CMAKE_BINARY_DIR}/test-triple-junction-1000 -q)
+set_tests_properties(coupled_triple_junction_1000_steps PROPERTIES TIMEOUT 300)
 # The 30° interface reaching the outflow boundary x = 100 (it used to trap a gas sliver in
 # the last column, whose density grew until it went negative at step 145): the run ends
 # at t = 10 with every state admissible and the ledger balanced (both checked by the run).

@@ -3,6 +3,7 @@
 // boundedness, layout independence.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -383,4 +384,102 @@ TEST_CASE("vof: face velocities from data give the field's step bit for bit", "[
   }
   // Without a field the prescribed-field calls are a logic error.
   CHECK_THROWS_AS(fromData.stableDt(b.frac, 0.0), LogicError);
+}
+
+TEST_CASE("vof: a phase with face velocities of its own moves apart from the others (N > 2)", "[interface][vof]") {
+  // The coupled step's three-phase cells (CoupledOptions::phaseVelocities): a solid at
+  // rest (phase 0, y < 1/2), a gas sliding along it at u = 0.3 (phase 2, x < x_f(t),
+  // y > 1/2; its front a quarter cell into cell 24) and vacuum (phase 1, M = 0) the rest.
+  // The shared field is 0; the gas has its own uniform field. For a uniform field the
+  // flux pieces are exact for a plane, so the gas's fractions are the translated strip's
+  // exact cell averages (round-off: 1e-13) wherever ELVIRA's 3 × 3 stencil sees gas and
+  // vacuum only (the row next to the solid sees a corner: its planes tilt at the front,
+  // but the row's gas volume, which only x-fluxes change, is exact), the solid's
+  // fractions stay bit for bit, and the vacuum
+  // takes what is left (eq. 26 with M = 0), Σ Λ = 1 to round-off. With no phase of its
+  // own velocities the call is the shared one bit for bit.
+  const int n = 48;
+  const Real h = 1.0 / n, u = 0.3, x0 = 0.5 + 0.25 * h;
+  VofRun<2> two(n, 16, BCKind::Outflow);
+  PhysBC<2> bc3(VofRun<2>::kinds(BCKind::Outflow), std::vector<Parity>(3, Parity::scalar()));
+  auto fill = [&](LevelData<2>& frac, Real t) {
+    for (int l = 0; l < frac.numLocal(); ++l) {
+      const View f = frac[l].view();
+      forEachCell(frac.validBox(l), [&](int i, int j, int k) {
+        const Real solid = j < n / 2 ? 1 : 0;
+        const Real gas = j < n / 2 ? 0 : std::clamp((x0 + u * t - i * h) / h, Real(0), Real(1));
+        f(i, j, k, 0) = solid;
+        f(i, j, k, 2) = gas;
+        f(i, j, k, 1) = 1 - solid - gas;
+      });
+    }
+  };
+  LevelData<2> frac(two.layout, 3, interface::VofAdvection<2>::ghostWidth());
+  LevelData<2> same(two.layout, 3, interface::VofAdvection<2>::ghostWidth());
+  LevelData<2> moduli(two.layout, 3, 0);
+  fill(frac, 0);
+  fill(same, 0);
+  for (int l = 0; l < moduli.numLocal(); ++l) {
+    const View m = moduli[l].view();
+    forEachCell(moduli.validBox(l), [&](int i, int j, int k) {
+      m(i, j, k, 0) = 1.0;
+      m(i, j, k, 1) = 0.0;
+      m(i, j, k, 2) = 0.1;
+    });
+  }
+  interface::VofAdvection<2> vof(bc3, {0.0});
+  using VA = interface::VofAdvection<2>;
+  const int nl = frac.numLocal();
+  VA::FaceVelocities shared(static_cast<std::size_t>(nl)), gas(static_cast<std::size_t>(nl));
+  for (int l = 0; l < nl; ++l) {
+    const Box<2> cells = grow(frac.validBox(l), 1);
+    shared[l].define(cells);  // 0
+    FArray<2> v(grow(cells, 1), 3, 0.0);
+    forEachCell(v.box(), [&](int i, int j, int k) { v(IntVect<2>::fromIJK(i, j, k), 0) = u; });
+    gas[l].define(cells);
+    advection::averageToFaces<2>(v, 0, gas[l]);
+  }
+  VA::PhaseFaceVelocities none(3, std::vector<const advection::FaceVelocity<2>*>(static_cast<std::size_t>(nl), nullptr));
+  VA::PhaseFaceVelocities own = none;
+  for (int l = 0; l < nl; ++l) own[2][l] = &gas[l];
+  const Real dt = 0.5 * h / u;
+  const int steps = 10;
+  LevelData<2> initial(two.layout, 3, 0);
+  for (int l = 0; l < nl; ++l) initial[l].copy(frac[l], frac.validBox(l), 0, 0, 3);
+  for (int s = 0; s < steps; ++s) {
+    const auto p0 = vof.planesOfLevel(frac, 1);
+    vof.advance(frac, dt, shared, p0, &moduli, own);
+    if (s == 0) {
+      // No own velocities: the shared call, bit for bit.
+      LevelData<2> copy(two.layout, 3, interface::VofAdvection<2>::ghostWidth());
+      for (int l = 0; l < nl; ++l) copy[l].copy(same[l], same[l].box(), 0, 0, 3);
+      const auto q0 = vof.planesOfLevel(same, 1);
+      vof.advance(same, dt, shared, q0, &moduli);
+      const auto r0 = vof.planesOfLevel(copy, 1);
+      vof.advance(copy, dt, shared, r0, &moduli, none);
+      for (int l = 0; l < nl; ++l)
+        forEachCell(frac.validBox(l), [&](int i, int j, int k) {
+          for (int a = 0; a < 3; ++a) CHECK(copy[l].view()(i, j, k, a) == same[l].view()(i, j, k, a));
+        });
+    }
+  }
+  LevelData<2> exact(two.layout, 3, interface::VofAdvection<2>::ghostWidth());
+  fill(exact, steps * dt);
+  Real gasErr = 0, sumErr = 0, rowGas = 0;
+  bool solidKept = true;
+  for (int l = 0; l < nl; ++l) {
+    const ConstView f = frac[l].view(), e = exact[l].view(), f0 = initial[l].view();
+    forEachCell(frac.validBox(l), [&](int i, int j, int k) {
+      if (j > n / 2) gasErr = std::max(gasErr, std::abs(f(i, j, k, 2) - e(i, j, k, 2)));
+      if (j == n / 2) rowGas += f(i, j, k, 2) - e(i, j, k, 2);
+      sumErr = std::max(sumErr, std::abs(f(i, j, k, 0) + f(i, j, k, 1) + f(i, j, k, 2) - 1));
+      solidKept = solidKept && f(i, j, k, 0) == f0(i, j, k, 0);
+    });
+  }
+  INFO("gas against the translated strip: " << gasErr << "; its row next to the solid: " << rowGas
+                                              << "; largest |sum - 1| " << sumErr);
+  CHECK(gasErr <= 1e-13);
+  CHECK(std::abs(rowGas) <= 1e-13);
+  CHECK(sumErr <= 1e-13);
+  CHECK(solidKept);
 }
