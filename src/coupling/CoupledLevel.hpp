@@ -288,13 +288,17 @@ class CoupledLevel {
   template <class Apertures, class Planes>
   void closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1, const LevelData<D>& frac0);
   /// The local boxes one phase fills with every cell within pureMargin_ of them (Λ = 1
-  /// at tⁿ, in this box and in every box that near, periodic images included): pure_[l] is
-  /// that phase, or −1. No interface reaches such a box within the step (the extension,
+  /// at tⁿ, in this box and in every cell that near, periodic images included): pure_[l]
+  /// is that phase, or −1. No interface reaches such a box within the step (the extension,
   /// the phases' stencils and the first-order band reach at most ghost + reach cells, the
   /// interface moves less than a cell, the redistribution and the F^B estimate 1 and 2),
   /// so its step is the phase's single-phase update: full apertures, no A^B, no F^B,
-  /// no deficits. Collective (an all-reduce of one integer per box).
+  /// no deficits. The cells are looked at in tiles of kPureTile cells per direction (a
+  /// box next to one the interface crosses is pure when the interface stays farther than
+  /// the margin from it). Collective (an all-reduce of N integers per tile).
   void findPureBoxes();
+  /// The tiles' edge (cells) of findPureBoxes.
+  static constexpr int kPureTile = 4;
   /// Which of VofAdvection::Planes::planes describes phase a: with two phases only phase
   /// 0 is reconstructed (phase 1's planes are its negation), with more every phase.
   int planeSet(int a) const { return numPhases() == 2 ? 0 : a; }

@@ -13,46 +13,77 @@ namespace cesf::coupling {
 template <int D>
 void CoupledLevel<D>::findPureBoxes() {
   const int N = numPhases();
-  // Step 1. Each box's own verdict: the phase whose fraction is 1 in all its cells (+1), or 0.
-  std::vector<long> uniform(static_cast<std::size_t>(layout_.size()), 0);
+  const Box<D>& dom = layout_.domain().box();
+  constexpr int T = kPureTile;
+  // Step 1. The tiles of T^D cells from the domain's lower corner (the last of a direction
+  // may be shorter), and per tile and phase the number of its cells where Λ ≠ 1.
+  std::array<long, D> nt{}, stride{};
+  long tiles = 1;
+  for (int d = 0; d < D; ++d) {
+    nt[d] = (dom.size(d) + T - 1) / T;
+    stride[d] = tiles;
+    tiles *= nt[d];
+  }
+  auto tileIndex = [&](const std::array<long, D>& t) {
+    long s = 0;
+    for (int d = 0; d < D; ++d) s += t[d] * stride[d];
+    return s;
+  };
+  std::vector<long> notFull(static_cast<std::size_t>(tiles * N), 0);
   for (int l = 0; l < frac_.numLocal(); ++l) {
     const ConstView L = frac_[l].constView();
-    int a = -1;
-    for (int q = 0; q < N && a < 0; ++q) {
-      bool all = true;
-      forEachCell(frac_.validBox(l), [&](int i, int j, int k) { all = all && L(i, j, k, q) == 1; });
-      if (all) a = q;
-    }
-    uniform[static_cast<std::size_t>(frac_.globalIndex(l))] = a + 1;
+    forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
+      const int idx[3] = {i, j, k};
+      std::array<long, D> t{};
+      for (int d = 0; d < D; ++d) t[d] = (idx[d] - dom.lo(d)) / T;
+      long* c = &notFull[static_cast<std::size_t>(tileIndex(t) * N)];
+      for (int q = 0; q < N; ++q) c[q] += L(i, j, k, q) != 1;
+    });
   }
-  mpi::allSumInts(uniform);
-  // Step 2. A box is pure when every box within the margin (and its periodic images) is
-  // uniform in the same phase. Beyond a non-periodic boundary the ghosts are images of
-  // cells within the margin, which the boxes inside already cover.
-  const Box<D>& dom = layout_.domain().box();
+  mpi::allSumInts(notFull);
+  // Step 2. A box is pure in phase a when Λ_a = 1 in every tile that meets the box grown
+  // by the margin: along a periodic direction the cells wrap around the domain (their
+  // images), along another they stop at the boundary — the ghosts beyond it are images of
+  // cells within the margin, which the tiles inside already cover.
   pure_.assign(static_cast<std::size_t>(frac_.numLocal()), -1);
   for (int l = 0; l < frac_.numLocal(); ++l) {
-    const long mine = uniform[static_cast<std::size_t>(frac_.globalIndex(l))];
-    if (mine == 0) continue;
-    const Box<D> reach = grow(frac_.validBox(l), pureMargin_);
-    bool ok = true;
-    const int nShift = D == 1 ? 3 : (D == 2 ? 9 : 27);
-    for (int s = 0; s < nShift && ok; ++s) {
-      IntVect<D> sh;
-      int code = s;
-      bool skip = false;
-      for (int d = 0; d < D; ++d) {
-        const int o = code % 3 - 1;
-        code /= 3;
-        if (o != 0 && !layout_.domain().isPeriodic(d)) skip = true;
-        sh[d] = o * dom.size(d);
+    const Box<D>& vb = frac_.validBox(l);
+    // The phase of the box's first cell that fills it, if any.
+    int a = -1;
+    const ConstView L = frac_[l].constView();
+    int lo3[3], hi3[3];
+    boxBounds3(vb, lo3, hi3);
+    for (int q = 0; q < N && a < 0; ++q)
+      if (L(lo3[0], lo3[1], lo3[2], q) == 1) a = q;
+    if (a < 0) continue;
+    // The tiles of each direction that the grown box meets.
+    std::array<std::vector<long>, D> along;
+    for (int d = 0; d < D; ++d) {
+      const int n = dom.size(d);
+      int lo = vb.lo(d) - pureMargin_, hi = vb.hi(d) + pureMargin_;
+      if (!layout_.domain().isPeriodic(d)) {
+        lo = std::max(lo, dom.lo(d));
+        hi = std::min(hi, dom.hi(d));
       }
-      if (skip) continue;
-      const Box<D> r = shift(reach, sh);
-      for (int b = 0; b < layout_.size() && ok; ++b)
-        if (uniform[static_cast<std::size_t>(b)] != mine && layout_.box(b).intersects(r)) ok = false;
+      std::vector<char> met(static_cast<std::size_t>(nt[d]), 0);
+      for (int c = lo; c <= hi && c - lo < n; ++c) {
+        const int w = ((c - dom.lo(d)) % n + n) % n;  // the cell's image in the domain
+        met[static_cast<std::size_t>(w / T)] = 1;
+      }
+      for (long t = 0; t < nt[d]; ++t)
+        if (met[static_cast<std::size_t>(t)]) along[d].push_back(t);
     }
-    if (ok) pure_[static_cast<std::size_t>(l)] = static_cast<int>(mine - 1);
+    bool ok = true;
+    std::array<std::size_t, D> at{};
+    while (ok) {
+      std::array<long, D> t{};
+      for (int d = 0; d < D; ++d) t[d] = along[d][at[d]];
+      ok = notFull[static_cast<std::size_t>(tileIndex(t) * N + a)] == 0;
+      int d = 0;
+      while (d < D && ++at[d] == along[d].size()) at[d++] = 0;
+      if (d == D) break;
+    }
+    if (ok) pure_[static_cast<std::size_t>(l)] = a;
   }
 }
 
