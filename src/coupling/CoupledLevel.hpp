@@ -288,7 +288,8 @@ class CoupledLevel {
   template <class Apertures, class Planes>
   void closeApertures(const Apertures& aps, const Planes& planes0, const Planes& planes1, const LevelData<D>& frac0);
   /// The local boxes one phase fills with every cell within pureMargin_ of them (Λ = 1
-  /// at tⁿ, in this box and in every cell that near, periodic images included): pure_[l]
+  /// at tⁿ and the other phases' 0, in this box and in every cell that near, periodic
+  /// images included): pure_[l]
   /// is that phase, or −1. No interface reaches such a box within the step (the extension,
   /// the phases' stencils and the first-order band reach at most ghost + reach cells, the
   /// interface moves less than a cell, the redistribution and the F^B estimate 1 and 2),

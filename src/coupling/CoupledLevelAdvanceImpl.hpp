@@ -70,8 +70,14 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   }
   vField.exchange();
   vectorBC_.fill(vField);
+  // A pure box's fractions stay as they are (no cell within its margin differs from a
+  // neighbour): the VOF skips it, and reads neither its face velocities nor, later, its
+  // fractions at tⁿ (only boxes with cut cells do).
+  std::vector<char> still(static_cast<std::size_t>(frac_.numLocal()), 0);
+  for (int l = 0; l < frac_.numLocal(); ++l) still[l] = pure_[l] >= 0;
   typename interface::VofAdvection<D>::FaceVelocities fv(static_cast<std::size_t>(frac_.numLocal()));
   for (int l = 0; l < frac_.numLocal(); ++l) {
+    if (still[l]) continue;
     fv[l].define(grow(frac_.validBox(l), 1));
     advection::averageToFaces<D>(vField[l], 0, fv[l]);
   }
@@ -122,8 +128,9 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       }
     }
   }
-  LevelData<D>& frac0 = frac0_;  // kept across steps, every value copied
-  for (int l = 0; l < frac_.numLocal(); ++l) frac0[l].copy(frac_[l], frac_[l].box(), 0, 0, N);
+  LevelData<D>& frac0 = frac0_;  // kept across steps, every value read copied
+  for (int l = 0; l < frac_.numLocal(); ++l)
+    if (!still[l]) frac0[l].copy(frac_[l], frac_[l].box(), 0, 0, N);
   // With more than two phases eq. (26) needs each phase's modulus M (eqs. 154–156) where
   // it is present or extended at tⁿ (elsewhere its Λ̃ is at most a sliver; 1 stands in):
   // vacuum 0.
@@ -147,8 +154,8 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   // its faces is 0 by eq. 153, but eq. 28 would average in the fluid's).
   const bool wall = phases_[0].rigid || phases_[1].rigid;
   if (!wall)  // the tⁿ planes of Step 3
-    rep.vof = anyOwn ? vof_.advance(frac_, dt, fv, planes0, &moduli, phaseU)
-                     : vof_.advance(frac_, dt, fv, planes0, N > 2 ? &moduli : nullptr);
+    rep.vof = anyOwn ? vof_.advance(frac_, dt, fv, planes0, &moduli, phaseU, &still)
+                     : vof_.advance(frac_, dt, fv, planes0, N > 2 ? &moduli : nullptr, &still);
   timers_.vof += sw.lap();
   const auto planes1 = vof_.planesOfLevel(frac_, 1);  // (fills the fractions' ghosts)
   timers_.planes += sw.lap();

@@ -16,7 +16,8 @@ void CoupledLevel<D>::findPureBoxes() {
   const Box<D>& dom = layout_.domain().box();
   constexpr int T = kPureTile;
   // Step 1. The tiles of T^D cells from the domain's lower corner (the last of a direction
-  // may be shorter), and per tile and phase the number of its cells where Λ ≠ 1.
+  // may be shorter), and per tile and phase the number of its cells where Λ ≠ 1 or another
+  // phase's Λ ≠ 0.
   std::array<long, D> nt{}, stride{};
   long tiles = 1;
   for (int d = 0; d < D; ++d) {
@@ -37,7 +38,9 @@ void CoupledLevel<D>::findPureBoxes() {
       std::array<long, D> t{};
       for (int d = 0; d < D; ++d) t[d] = (idx[d] - dom.lo(d)) / T;
       long* c = &notFull[static_cast<std::size_t>(tileIndex(t) * N)];
-      for (int q = 0; q < N; ++q) c[q] += L(i, j, k, q) != 1;
+      int nonzero = 0;
+      for (int q = 0; q < N; ++q) nonzero += L(i, j, k, q) != 0;
+      for (int q = 0; q < N; ++q) c[q] += !(L(i, j, k, q) == 1 && nonzero == 1);
     });
   }
   mpi::allSumInts(notFull);

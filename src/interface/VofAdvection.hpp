@@ -104,8 +104,11 @@ class VofAdvection {
   /// advance(frac, dt, u, moduli) with the tⁿ planes given: `planes0` must be
   /// planesOfLevel(frac, 1) of these same fractions (the coupled step has them from its
   /// interface problems), which saves reconstructing them again; the result is the same.
+  /// `still` (optional, one flag per local box): boxes whose every cell within two cells
+  /// has the same fractions as its face neighbours there, which markActiveCells would
+  /// leave all inactive; they are carried as they are without looking at them.
   VofStepStats advance(LevelData<D>& frac, Real dt, const FaceVelocities& u, const std::vector<Planes>& planes0,
-                       const LevelData<D>* moduli = nullptr);
+                       const LevelData<D>* moduli = nullptr, const std::vector<char>* still = nullptr);
 
   /// Per phase and local box, face velocities of that phase's own, or null where the
   /// phase moves with the shared field `u` (N > 2 only).
@@ -117,7 +120,8 @@ class VofAdvection {
   /// Σ_α Λ^α = 1 (vacuum, modulus 0, taking the whole defect). With every entry null it
   /// is advance(frac, dt, u, planes0, moduli) bit for bit.
   VofStepStats advance(LevelData<D>& frac, Real dt, const FaceVelocities& u, const std::vector<Planes>& planes0,
-                       const LevelData<D>* moduli, const PhaseFaceVelocities& phaseU);
+                       const LevelData<D>* moduli, const PhaseFaceVelocities& phaseU,
+                       const std::vector<char>* still = nullptr);
 
   const VofOptions& options() const { return opt_; }
 
@@ -130,7 +134,8 @@ class VofAdvection {
   Real stableRate(LevelData<D>& frac, const std::vector<FArray<D>>& near, const VelocityOf& u) const;
   std::vector<FArray<D>> cellsNearInterfaces(LevelData<D>& frac) const;
   VofStepStats advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& u, const LevelData<D>* moduli,
-                           const std::vector<Planes>* planes0 = nullptr, const PhaseFaceVelocities* phaseU = nullptr);
+                           const std::vector<Planes>* planes0 = nullptr, const PhaseFaceVelocities* phaseU = nullptr,
+                           const std::vector<char>* still = nullptr);
   advection::FaceVelocityCache<D>& cache();
 
   const PhysBC<D>& bc_;

@@ -126,22 +126,28 @@ VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVel
 
 template <int D>
 VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVelocities& u,
-                                      const std::vector<Planes>& planes0, const LevelData<D>* moduli) {
+                                      const std::vector<Planes>& planes0, const LevelData<D>* moduli,
+                                      const std::vector<char>* still) {
   CESF_REQUIRE(static_cast<int>(u.size()) == frac.numLocal() && static_cast<int>(planes0.size()) == frac.numLocal(),
                "VofAdvection::advance: one FaceVelocity and one set of planes per local box");
+  CESF_REQUIRE(!still || static_cast<int>(still->size()) == frac.numLocal(),
+               "VofAdvection::advance: one still flag per local box");
   for (int l = 0; l < frac.numLocal(); ++l) {
+    if (still && (*still)[l]) continue;  // its face velocities are not read
     CESF_REQUIRE(u[l].cells().contains(grow(frac.validBox(l), 1)),
                  "VofAdvection::advance: the face velocities must cover the valid cells grown by 1");
     for (const auto& p : planes0[l].planes)
       CESF_REQUIRE(p.box() == grow(frac.validBox(l), 1), "VofAdvection::advance: planes0 must be planesOfLevel(frac, 1)");
   }
-  return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli, &planes0);
+  return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli, &planes0, nullptr, still);
 }
 
 template <int D>
 VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVelocities& u,
                                       const std::vector<Planes>& planes0, const LevelData<D>* moduli,
-                                      const PhaseFaceVelocities& phaseU) {
+                                      const PhaseFaceVelocities& phaseU, const std::vector<char>* still) {
+  CESF_REQUIRE(!still || static_cast<int>(still->size()) == frac.numLocal(),
+               "VofAdvection::advance: one still flag per local box");
   CESF_REQUIRE(static_cast<int>(phaseU.size()) == frac.nComp(), "VofAdvection::advance: one entry per phase in phaseU");
   for (const auto& pu : phaseU) {
     CESF_REQUIRE(static_cast<int>(pu.size()) == frac.numLocal(), "VofAdvection::advance: phaseU: one entry per local box");
@@ -151,17 +157,22 @@ VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVel
       CESF_REQUIRE(!pu[l] || pu[l]->cells().contains(grow(frac.validBox(l), 1)),
                    "VofAdvection::advance: a phase's face velocities must cover the valid cells grown by 1");
   }
-  for (int l = 0; l < frac.numLocal(); ++l)
-    for (const auto& p : planes0[l].planes)
-      CESF_REQUIRE(p.box() == grow(frac.validBox(l), 1), "VofAdvection::advance: planes0 must be planesOfLevel(frac, 1)");
   CESF_REQUIRE(static_cast<int>(u.size()) == frac.numLocal() && static_cast<int>(planes0.size()) == frac.numLocal(),
                "VofAdvection::advance: one FaceVelocity and one set of planes per local box");
-  return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli, &planes0, &phaseU);
+  for (int l = 0; l < frac.numLocal(); ++l) {
+    if (still && (*still)[l]) continue;  // its face velocities are not read
+    CESF_REQUIRE(u[l].cells().contains(grow(frac.validBox(l), 1)),
+                 "VofAdvection::advance: the face velocities must cover the valid cells grown by 1");
+    for (const auto& p : planes0[l].planes)
+      CESF_REQUIRE(p.box() == grow(frac.validBox(l), 1), "VofAdvection::advance: planes0 must be planesOfLevel(frac, 1)");
+  }
+  return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli, &planes0, &phaseU, still);
 }
 
 template <int D>
 VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const VelocityOf& uOf, const LevelData<D>* moduli,
-                                          const std::vector<Planes>* planes0, const PhaseFaceVelocities* phaseU) {
+                                          const std::vector<Planes>* planes0, const PhaseFaceVelocities* phaseU,
+                                          const std::vector<char>* still) {
   CESF_REQUIRE(frac.ghost().min() >= ghostWidth(), "VofAdvection::advance: the fractions have too few ghost cells");
   CESF_REQUIRE(frac.nComp() >= 2, "VofAdvection::advance: needs at least two phases");
   const int nPh = frac.nComp();
@@ -180,6 +191,11 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
   std::vector<Real> lt(nPh), lm(nPh);
   for (int l = 0; l < frac.numLocal(); ++l) {
     const Box<D>& vb = frac.validBox(l);
+    if (still && (*still)[l]) {  // no cell active, none mixed: nothing changes, nothing floored
+      boxIds.push_back(frac.globalIndex(l));
+      flooredByBox.push_back({0});
+      continue;
+    }
     // Step 2. The cells that can change (markActiveCells), and the tⁿ planes (§3.1) of
     // the valid cells and their neighbours.
     markActiveCells<D>(frac[l].view(), nPh, vb, 2, active_);
