@@ -30,6 +30,7 @@
 /// Reconstruction.hpp).
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "core/Real.hpp"
@@ -116,8 +117,16 @@ class UnsplitGodunov {
     FArray<D> U0;                     ///< Uⁿ on valid, for the time-centred sources (eq. 63c)
     std::vector<Real> rows;           ///< row scratch: corrected states and increments
     int rowLen = 0;                   ///< entries per scratch row
+    /// With a presence mask that leaves cells of valid grown by 1 absent: per row (j, k)
+    /// of that box, the first and last present cell (first > last: none). The tracing and
+    /// the face passes then work on those spans only, and the faces beyond them, which
+    /// have an absent side, get the flux 0 without a solve.
+    bool restricted = false;
+    std::vector<int> spanLo, spanHi;
     void define(const Box<D>& v);
   };
+  /// The span of cells [lo, hi] of row (j, k) of valid grown by 1 (restricted only).
+  std::pair<int, int> span(int j, int k) const;
 
   void primitivesAndTrace(const Box<D>& valid, ConstView U, const std::array<Real, D>& dx, Real dt,
                           const CellMasks& masks, ConstView carried, bool allDirections, int onlyDir);

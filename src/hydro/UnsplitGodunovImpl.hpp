@@ -165,6 +165,29 @@ void UnsplitGodunov<D, Physics>::primitivesAndTrace(const Box<D>& valid, ConstVi
           i = e + 1;
         }
   }
+  // Step 1b. With absent cells in valid grown by 1, each row's span of present cells
+  // (Workspace::restricted).
+  ws_.restricted = false;
+  if (masks.present.p) {
+    int lo[3], hi[3];
+    boxBounds3(c1, lo, hi);
+    const std::size_t rows = static_cast<std::size_t>(hi[1] - lo[1] + 1) * static_cast<std::size_t>(hi[2] - lo[2] + 1);
+    ws_.spanLo.assign(rows, 0);
+    ws_.spanHi.assign(rows, -1);
+    std::size_t r = 0;
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j, ++r) {
+        int first = hi[0] + 1, last = lo[0] - 1;
+        for (int i = lo[0]; i <= hi[0]; ++i)
+          if (masks.present(i, j, k) != 0) {
+            first = std::min(first, i);
+            last = i;
+          }
+        ws_.spanLo[r] = first;
+        ws_.spanHi[r] = last;
+        ws_.restricted = ws_.restricted || first != lo[0] || last != hi[0];
+      }
+  }
   // Step 2. The flattening coefficient χ on the cells that are traced (eqs. 74–78); 0
   // where the caller asks for first order, so that the traced states there are the
   // cell's own plus the half-step source of the tracing (eqs. 86, 136: the centring in
@@ -178,11 +201,41 @@ void UnsplitGodunov<D, Physics>::primitivesAndTrace(const Box<D>& valid, ConstVi
   }
   timers_.primitives += sw.lap();
   // Step 3. Traced face states of every direction on the cells of valid grown by one
-  // (eqs. 64–90): the q_L, q_R of eq. (54).
-  for (int d = 0; d < D; ++d)
-    if (allDirections || d == onlyDir)
+  // (eqs. 64–90): the q_L, q_R of eq. (54). Restricted: on each row's span of present
+  // cells (the tracing is cell by cell, so a cell's states do not depend on the region),
+  // consecutive rows of one span together.
+  for (int d = 0; d < D; ++d) {
+    if (!(allDirections || d == onlyDir)) continue;
+    if (!ws_.restricted) {
       phys_.template trace<D>(d, c1, dt, dx[d], q, a, ws_.chi.view(), carried, ws_.qm[d].view(), ws_.qp[d].view());
+      continue;
+    }
+    int lo[3], hi[3];
+    boxBounds3(c1, lo, hi);
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1];) {
+        const auto [first, last] = span(j, k);
+        int e = j;
+        while (e + 1 <= hi[1] && span(e + 1, k) == std::make_pair(first, last)) ++e;
+        if (first <= last) {
+          const Box<D> rows(IntVect<D>::fromIJK(first, j, k), IntVect<D>::fromIJK(last, e, k));
+          phys_.template trace<D>(d, rows, dt, dx[d], q, a, ws_.chi.view(), carried, ws_.qm[d].view(),
+                                  ws_.qp[d].view());
+        }
+        j = e + 1;
+      }
+  }
   timers_.tracing += sw.lap();
+}
+
+template <int D, class Physics>
+  requires GodunovPhysics<Physics, D>
+std::pair<int, int> UnsplitGodunov<D, Physics>::span(int j, int k) const {
+  int lo[3], hi[3];
+  boxBounds3(grow(ws_.valid, 1), lo, hi);
+  const std::size_t r = static_cast<std::size_t>(k - lo[2]) * static_cast<std::size_t>(hi[1] - lo[1] + 1) +
+                        static_cast<std::size_t>(j - lo[1]);
+  return {ws_.spanLo[r], ws_.spanHi[r]};
 }
 
 template <int D, class Physics>
@@ -199,9 +252,9 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
   const int sf[3] = {f == 0, f == 1, f == 2};
   int lo[3], hi[3];
   boxBounds3(faces, lo, hi);
-  const int n = hi[0] - lo[0] + 1;
-  if (n <= 0) return;
-  CESF_REQUIRE(n <= ws_.rowLen, "UnsplitGodunov: a face row is longer than the workspace rows");
+  const int nAll = hi[0] - lo[0] + 1;
+  if (nAll <= 0) return;
+  CESF_REQUIRE(nAll <= ws_.rowLen, "UnsplitGodunov: a face row is longer than the workspace rows");
   // Row scratch: corrected left and right states, and the conserved increments.
   Real* base = ws_.rows.data();
   RowsOut<NP> cL, cR;
@@ -214,9 +267,10 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
   RowsIn<NC> dUin;
   for (int m = 0; m < NC; ++m) dUin[m] = dU[m];
 
-  // The conserved increment of the cells of a row starting at (i0, j, k) (eqs. 56, 58):
+  // The conserved increment of the n cells of a row starting at (i0, j, k) (eqs. 56, 58):
   // dU = −ce (Fe(c + e_e) − Fe(c)) − cf (Ff(c + e_f) − Ff(c)), then the corrected states.
-  auto correctRow = [&](const RowsIn<NP>& qs, const RowsIn<NA>& as, int i0, int j, int k, const RowsOut<NP>& qo) {
+  auto correctRow = [&](const RowsIn<NP>& qs, const RowsIn<NA>& as, int i0, int j, int k, const RowsOut<NP>& qo,
+                        int n) {
     for (int m = 0; m < NC; ++m) {
       const Real* __restrict eh = rowAt(fe, i0 + se[0], j + se[1], k + se[2], m);
       const Real* __restrict el = rowAt(fe, i0, j, k, m);
@@ -235,25 +289,44 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
   double& solveTimer = Fe ? timers_.finalSolves : timers_.predictorSolves;
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j) {
+      // Step 0. The faces of the row to solve: all, or (restricted) those whose two cells
+      // lie in their rows' spans of present cells; the others have an absent side, flux 0.
+      int i0 = lo[0], n = nAll;
+      if (ws_.restricted) {
+        const auto [aR0, bR0] = span(j, k);
+        const auto [aL0, bL0] = span(j - sd[1], k - sd[2]);
+        const int first = std::max({lo[0], aR0, aL0 + sd[0]}), last = std::min({hi[0], bR0, bL0 + sd[0]});
+        i0 = first;
+        n = std::max(0, last - first + 1);
+        for (int m = 0; m < NC; ++m) {
+          Real* f = rowAt(F, lo[0], j, k, m);
+          for (int i = lo[0]; i < first && i <= hi[0]; ++i) f[i - lo[0]] = 0;
+          for (int i = std::max(last + 1, lo[0]); i <= hi[0]; ++i) f[i - lo[0]] = 0;
+        }
+        if (n == 0) {
+          solveTimer += sw.lap();
+          continue;
+        }
+      }
       // Step 1. The rows of the left cells (shifted by −e_d) and of the right cells.
-      const int il = lo[0] - sd[0], jl = j - sd[1], kl = k - sd[2];
+      const int il = i0 - sd[0], jl = j - sd[1], kl = k - sd[2];
       RowsIn<NP> qL, qR;
       RowsIn<NA> aL, aR;
       for (int m = 0; m < NP; ++m) {
         qL[m] = rowAt(qp, il, jl, kl, m);
-        qR[m] = rowAt(qm, lo[0], j, k, m);
+        qR[m] = rowAt(qm, i0, j, k, m);
       }
       for (int m = 0; m < NA; ++m) {
         aL[m] = rowAt(a, il, jl, kl, m);
-        aR[m] = rowAt(a, lo[0], j, k, m);
+        aR[m] = rowAt(a, i0, j, k, m);
       }
       RowsOut<NC> Fr;
-      for (int m = 0; m < NC; ++m) Fr[m] = rowAt(F, lo[0], j, k, m);
+      for (int m = 0; m < NC; ++m) Fr[m] = rowAt(F, i0, j, k, m);
       // Step 2. The transverse corrections of both sides, when this pass has them. (One
       // clock reading per part and row: the previous row's last reading starts this one.)
       if (Fe) {
-        correctRow(qL, aL, il, jl, kl, cL);
-        correctRow(qR, aR, lo[0], j, k, cR);
+        correctRow(qL, aL, il, jl, kl, cL, n);
+        correctRow(qR, aR, i0, j, k, cR, n);
         for (int m = 0; m < NP; ++m) {
           qL[m] = cL[m];
           qR[m] = cR[m];
@@ -265,12 +338,12 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
       try {
         phys_.fluxRow(d, n, qL, aL, qR, aR, Fr);
       } catch (const RunError& e) {
-        detail::locateFailedFace(phys_, d, n, qL, aL, qR, aR, Fr, e, std::array<int, 3>{lo[0], j, k});
+        detail::locateFailedFace(phys_, d, n, qL, aL, qR, aR, Fr, e, std::array<int, 3>{i0, j, k});
       }
       // Step 4. No flux through a face with an absent side.
       if (masks.present.p)
         for (int i = 0; i < n; ++i)
-          if (masks.present(lo[0] + i - sd[0], jl, kl) == 0 || masks.present(lo[0] + i, j, k) == 0)
+          if (masks.present(i0 + i - sd[0], jl, kl) == 0 || masks.present(i0 + i, j, k) == 0)
             for (int m = 0; m < NC; ++m) Fr[m][i] = 0;
       solveTimer += sw.lap();
     }
