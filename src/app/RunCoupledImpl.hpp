@@ -74,7 +74,9 @@ coupling::CoupledPhase<D> coupledPhase(const io::Deck& deck, const setup::Rieman
   U = sideConserved(m, side, R);
   if (m.solid) {
     auto model = std::dynamic_pointer_cast<const materials::ElasticPlasticSolid>(m.solid);
-    auto phys = std::make_shared<const solid::SolidPhysics>(model, solid::SolidOptions{});
+    solid::SolidOptions so;
+    so.returnCorrectedStates = deck.getBool("coupled.solid_return_corrected_states");
+    auto phys = std::make_shared<const solid::SolidPhysics>(model, so);
     p.material = std::make_unique<coupling::PhysicsPhase<D, solid::SolidPhysics>>(layout, phys, kinds);
   } else {
     auto phys = std::make_shared<const fluid::FluidPhysics>(m.fluid, fluid::FluidOptions{});

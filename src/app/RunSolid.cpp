@@ -17,6 +17,7 @@ solid::SolidOptions solidOptions(const io::Deck& deck) {
   o.detgRelaxation = deck.getReal("solid.detg_relaxation");
   o.traceSource = deck.getBool("solid.trace_source");
   o.plasticShockMinmod = deck.getString("solid.plastic_shock_limiter") == "minmod";
+  o.returnCorrectedStates = deck.getBool("solid.return_corrected_states");
   return o;
 }
 

@@ -42,6 +42,11 @@ void registerCoupledKeys(io::Schema& s) {
                          "velocities by eq. 28; docs/method.md)")
             .byDefault(std::string("neighbourhood"))
             .oneOf({"neighbourhood", "cells"}));
+  c.add(KeySpec::boolean("solid_return_corrected_states",
+                          "the solid phases' solid.return_corrected_states: in 2D and 3D a transversely corrected face "
+                          "state beyond the yield surface is returned to it before its stress is taken (docs/method.md, "
+                          "\"Transverse corrections\")")
+            .byDefault(false));
   c.add(KeySpec::boolean("phase_velocities",
                           "three or more phases: where vacuum meets two materials in a cell, each material whose "
                           "interface problem there is not with the vacuum moves its fraction with the velocity of its "

@@ -83,6 +83,11 @@ void registerSolidKeys(io::Schema& s) {
             .in(NumRange::closed(0, 1.0 / 6.0)));
   f.add(KeySpec::boolean("trace_source", "the half-step plastic source +dt/2 s in the traced states (eq. 136)")
             .byDefault(true));
+  f.add(KeySpec::boolean("return_corrected_states",
+                          "2D and 3D: a transversely corrected face state beyond the yield surface is returned to it "
+                          "before its stress is taken; stabilizes long runs of plastically flowing metal, at some "
+                          "accuracy of oblique plastic waves (docs/method.md, \"Transverse corrections\")")
+            .byDefault(false));
   f.add(KeySpec::string("plastic_shock_limiter",
                          "plm: the acoustic waves' slope limiter in cells that flowed plastically in the last step "
                          "and are compressed (a plastic shock): minmod, or mc as elsewhere (mc holds the elastic "

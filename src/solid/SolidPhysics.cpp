@@ -122,13 +122,25 @@ void SolidPhysics::correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, co
     // Step 2. Back to primitives, the stress recomputed from the model; the traced state
     // is kept where the corrected one is not admissible (ρ, det g, det Fᵖ, 𝓔 finite).
     bool ok;
-    const materials::SolidState s = detail::stateFromConserved(U, 1, ok);
+    materials::SolidState s = detail::stateFromConserved(U, 1, ok);
     Real out[kNumPrim];
     if (ok) {
       ok = std::isfinite(s.e) && s.g.determinant() > 0 && s.Fp.determinant() > 0;
       if (ok) {
         try {
-          const Mat3 sig = m.stress(s);
+          // Step 3 (SolidOptions::returnCorrectedStates). A corrected state beyond the
+          // yield surface is returned to it (eqs. 118–120, as the sources return the
+          // updated state): its Fᵖ, κ and stress are those the material can hold. Left
+          // outside, its stress is the elastic tangent's extrapolation over the transverse
+          // half step, which no plastic state has (docs/method.md). A state inside the
+          // surface is untouched.
+          Mat3 sig = m.stress(s);
+          const Mat3 dev = sig - sig.trace() / 3 * Mat3::Identity();
+          if (opt_.returnCorrectedStates && std::sqrt(1.5 * dev.squaredNorm()) > m.flowStress(s.kappa)) {  // eq. (118) > 0
+            s.Fp /= std::cbrt(s.Fp.determinant());  // det Fᵖ = 1 first, as the sources do (§6.2.3)
+            s = m.plasticReturn(s).state;
+            sig = m.stress(s);
+          }
           storePrimitive(s, sig.col(d), out);
           ok = detail::admissiblePrimitive(out);
         } catch (const RunError&) {

@@ -71,6 +71,15 @@ struct SolidOptions {
   /// copper at 2 km/s on Table II loses its precursor altogether, while the same problem
   /// in the frame of the shocked copper has it (docs/method.md, "Plastic shocks").
   bool plasticShockMinmod = true;
+  /// Multi-D: a transversely corrected face state beyond the yield surface (eq. 118 > 0)
+  /// is returned to it (eqs. 118–120) before its stress is taken, so that the faces carry
+  /// tractions a plastic state can hold. Off (the paper's method, and the 1D step's traced
+  /// states, which are not returned either), in long multi-D runs of plastically flowing
+  /// metal a grid-scale mode of g, v and σ can grow from the faces' elastic trial
+  /// tractions (a closed box of copper failed at step 548); on, such runs are stable, but
+  /// oblique plastic waves are less accurate (Table III at 30°: L1(u_n) +45 %).
+  /// docs/method.md, "Transverse corrections".
+  bool returnCorrectedStates = false;
 };
 
 /// Aux layout (see the file comment).
@@ -130,8 +139,9 @@ class SolidPhysics {
   Real maxRate(const Box<D>& cells, ConstView U, const std::array<Real, D>& dx) const;
 
   /// The transverse correction of n traced states (eqs. 56, 58): q → U, U + dU → q with
-  /// the stress recomputed from the model; an inadmissible corrected state keeps the
-  /// traced one.
+  /// the stress recomputed from the model (with SolidOptions::returnCorrectedStates a
+  /// state beyond the yield surface first returned to it, eqs. 118–120); an inadmissible
+  /// corrected state keeps the traced one.
   void correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& a,
                   const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const;
   /// The fluxes of eq. (93) through n faces normal to d: the stick solution of the two

@@ -591,3 +591,81 @@ TEST_CASE("solid 1D: the elastic precursor of a plastic impact is there in every
   INFO("MC at the plastic shock, v0 = 1.7286: precursor plateau " << mc);
   CHECK(std::fabs(mc) < 0.25 * std::fabs(plateau));
 }
+
+TEST_CASE("solid: with returnCorrectedStates a corrected state beyond the yield surface is returned to it",
+          "[solid]") {
+  // SolidPhysics::correctRow: the traced state plus the transverse increment (eqs. 56,
+  // 58). Copper sheared elastically (g_xy = −1e-4) corrected to a shear of 5 % (far past
+  // the yield strain): the face state must be on the yield surface (eq. 118 = 0 to the
+  // return's tolerance, 1e-9 of the flow stress), with the corrected ρ, v, 𝓔 and g
+  // (the return keeps them) and the traction of its own returned state. A correction that
+  // stays inside the surface keeps Fᵖ = I exactly and the model's stress of the corrected
+  // state. Without the option (the default) the corrected state keeps its trial stress.
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  SolidOptions opt;
+  opt.returnCorrectedStates = true;
+  const SolidPhysics phys(model, opt), paper(model, SolidOptions{});
+  auto sheared = [&](Real gamma) {
+    materials::SolidState s;
+    s.rho = model->referenceDensity();
+    s.g(0, 1) = -gamma;
+    s.e = model->energyWithZeroThermal(s.g, s.Fp, 0.0) + 1e-3;
+    return s;
+  };
+  auto correct = [&](const materials::SolidState& s0, const materials::SolidState& s1, Real* out,
+                     const SolidPhysics& ph) {
+    Real q[kNumPrim], a[SolidPhysics::kNumAux] = {}, U0[kNumCons], U1[kNumCons], dU[kNumCons];
+    storePrimitive(s0, model->stress(s0).col(0), q);
+    storeConserved(materials::toConserved(s0), U0);
+    storeConserved(materials::toConserved(s1), U1);
+    for (int c = 0; c < kNumCons; ++c) dU[c] = U1[c] - U0[c];
+    hydro::RowsIn<kNumPrim> qr;
+    hydro::RowsIn<SolidPhysics::kNumAux> ar;
+    hydro::RowsIn<kNumCons> ur;
+    hydro::RowsOut<kNumPrim> orow;
+    for (int c = 0; c < kNumPrim; ++c) {
+      qr[c] = &q[c];
+      orow[c] = &out[c];
+    }
+    for (int c = 0; c < SolidPhysics::kNumAux; ++c) ar[c] = &a[c];
+    for (int c = 0; c < kNumCons; ++c) ur[c] = &dU[c];
+    ph.correctRow(0, 1, qr, ar, ur, orow);
+  };
+  const materials::SolidState s0 = sheared(1e-4);
+  REQUIRE(model->yieldFunction(s0) < 0);
+  {
+    const materials::SolidState s1 = sheared(0.05);
+    REQUIRE(model->yieldFunction(s1) > 0);
+    Real out[kNumPrim];
+    correct(s0, s1, out, phys);
+    const materials::SolidState so = stateFromPrimitive(out);
+    const Real f = model->yieldFunction(so), y = model->flowStress(so.kappa);
+    INFO("eq. 118 at the face state: " << f << " (flow stress " << y << "), kappa " << so.kappa);
+    CHECK(std::abs(f) <= 1e-9 * y);
+    CHECK(so.kappa > 0);
+    CHECK(std::abs(so.Fp.determinant() - 1) <= 1e-12);
+    CHECK((so.g - s1.g).norm() <= 1e-14);
+    CHECK(std::abs(so.rho - s1.rho) <= 1e-14 * s1.rho);
+    CHECK(std::abs(so.e - s1.e) <= 1e-12 * std::abs(s1.e));
+    const Vec3 t = loadVec3(out + QSIG), ts = model->stress(so).col(0);
+    CHECK((t - ts).norm() <= 1e-14 * ts.norm());
+    // The paper's correction: the trial state, its elastic stress, outside the surface.
+    Real trial[kNumPrim];
+    correct(s0, s1, trial, paper);
+    const materials::SolidState st = stateFromPrimitive(trial);
+    CHECK(st.Fp == Mat3::Identity());
+    CHECK(model->yieldFunction(st) > 0);
+    CHECK(loadVec3(trial + QSIG) == model->stress(st).col(0));
+  }
+  {
+    const materials::SolidState s1 = sheared(2e-4);
+    REQUIRE(model->yieldFunction(s1) < 0);
+    Real out[kNumPrim];
+    correct(s0, s1, out, phys);
+    const materials::SolidState so = stateFromPrimitive(out);
+    CHECK(so.Fp == Mat3::Identity());
+    CHECK(so.kappa == 0);
+    const Vec3 t = loadVec3(out + QSIG), ts = model->stress(so).col(0);
+    CHECK(t == ts);
+  }
+}
