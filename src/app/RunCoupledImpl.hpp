@@ -316,6 +316,14 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
   };
   long interfaceCells = 0, separated = 0;
   std::vector<double> hInterface = {0.0};
+  // The VOF's Courant number of each step's interface velocity field (VofStepStats::
+  // maxCourant). The step's Δt is the materials' (|v| + c, §5.4); an interface velocity
+  // beyond it carries flux pieces past the upwind cell's neighbours, which eqs. 28–40 do
+  // not represent. A gas's front into vacuum does so by design (its escape speed
+  // u + 2c/(γ − 1) is up to 5c at γ = 1.4) and is carried well; elsewhere it is the sign of
+  // a star state that outran the step. Not a failure: logged at each new maximum above 1.
+  std::vector<double> hCourant = {0.0};
+  Real lastCourant = 0, worstCourant = 1;
   // The ledger: per phase, initial totals; after each step the residual
   // max_c |total − (initial − boundary outflow − interface outflow)| / scale_c over ρ, ρv,
   // ρE (scale: |initial| + |outflow| + |interface|, with ρ's for the momentum), into
@@ -361,16 +369,24 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
         interfaceCells += rep.interfaceCells;
         separated += rep.separatedCells;
         hInterface.push_back(static_cast<double>(rep.interfaceCells));
+        lastCourant = rep.vof.maxCourant;
+        hCourant.push_back(static_cast<double>(rep.vof.maxCourant));
+        // A failure of this step names its Courant number when the field outran the step.
+        const std::string courant =
+            rep.vof.maxCourant > 1
+                ? fmt::format(" (in this step the interface velocity field's VOF Courant number was {:.4g} > 1)",
+                              rep.vof.maxCourant)
+                : std::string();
         if (rep.unresolvedFB > 0)
           throw RunError(fmt::format("{} cells have an interface aperture A^B but no boundary flux F^B to estimate "
-                                     "from (§6.2.2)",
-                                     rep.unresolvedFB));
+                                     "from (§6.2.2){}",
+                                     rep.unresolvedFB, courant));
         for (int ph = 0; ph < NP; ++ph)
           for (std::size_t c = 0; c < rep.unplaced[ph].size(); ++c)
             if (rep.unplaced[ph][c] != 0)  // a level-wide sum: the same on every rank
               throw RunError(fmt::format("a mass deficit of {} found no neighbour of its phase to receive it: "
-                                         "conservation would be lost",
-                                         componentNames[ph][c]));
+                                         "conservation would be lost{}",
+                                         componentNames[ph][c], courant));
       },
       [&](long step, Real t) {
         for (int ph = 0; ph < NP; ++ph)
@@ -381,6 +397,12 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
         minFraction = std::min(minFraction, smallestFraction());
         log.line(fmt::format("# ledger after step {}: largest relative residual of mass, momentum and energy {:.3e}",
                              step, r));
+        if (lastCourant > worstCourant) {
+          worstCourant = lastCourant;
+          log.line(fmt::format("# step {}: the interface velocity field's VOF Courant number is {:.4g} > 1 (the "
+                               "fractions moved by more than a cell; eqs. 28-40 assume at most 1)",
+                               step, lastCourant));
+        }
         // Lost conservation is a failed run: 1e-10 is far above the round-off of the
         // sums (1e-16 per term, a few thousand cells and steps) and far below any real leak.
         if (!(r <= 1e-10))
@@ -412,6 +434,8 @@ RunSummary runCoupled(const io::Deck& deck, const RunOptions& opts) {
         sum.metrics.push_back({"coupled.interface_cell_steps", static_cast<double>(interfaceCells)});
         sum.metrics.push_back({"coupled.separated_cell_steps", static_cast<double>(separated)});
         sum.series.push_back({"coupled.interface_cells", hInterface});
+        sum.metrics.push_back({"coupled.vof_courant_max", *std::max_element(hCourant.begin(), hCourant.end())});
+        sum.series.push_back({"coupled.vof_courant", hCourant});
         addTimers(sum, level.timers());
       });
   return sum;

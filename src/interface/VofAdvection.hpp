@@ -36,6 +36,11 @@ struct VofStepStats {
   Real maxExcessBeforeFloor = 0;  ///< max over cells and phases of Λ̃ − 1, before eq. 27
   Real flooredVolume = 0;      ///< Σ |Λ after eq. 27 − Λ before| V over cells and phases
   long mixedCells = 0;         ///< cells with a plane (any reconstructed phase) at tⁿ
+  /// max over the faces next to a cell that can change of |u_d| Δt/Δx_d (every phase's
+  /// field): above 1 a flux piece reaches beyond the upwind cell's neighbours, which the
+  /// scheme of eqs. 28–40 does not represent (a gas front into vacuum, whose fractions
+  /// carry next to no mass, is still carried well; docs/method.md).
+  Real maxCourant = 0;
 };
 
 /// Advances the phase fractions Λ^α (the N components of a LevelData) by one step of

@@ -181,7 +181,7 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
   // Step 1. Ghost cells: neighbours, periodic images, physical boundaries.
   frac.exchange();
   bc_.fill(frac);
-  Real minL = std::numeric_limits<Real>::max(), maxL = -std::numeric_limits<Real>::max();
+  Real minL = std::numeric_limits<Real>::max(), maxL = -std::numeric_limits<Real>::max(), maxC = 0;
   std::vector<int> boxIds;
   std::vector<std::vector<Real>> flooredByBox;
   long mixed = 0;
@@ -241,6 +241,28 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
           vofFaceFluxes<D>(d, faces, pin, pf);
         }
       }
+    // Step 3b. The Courant number of the faces next to cells that can change, of the
+    // shared field and the phases' own (VofStepStats::maxCourant).
+    {
+      const ConstView act = active_.view();
+      auto courant = [&](const std::array<ConstView, D>& uv) {
+        for (int d = 0; d < D; ++d) {
+          const Real r = dt / frac.domain().dx()[d];
+          const int s3[3] = {d == 0, d == 1, d == 2};
+          forEachCell(surroundingNodes(vb, d), [&](int i, int j, int k) {
+            // (the face's two cells, those of them in the box: active_ covers it only)
+            const IntVect<D> hi = IntVect<D>::fromIJK(i, j, k), lo = IntVect<D>::fromIJK(i - s3[0], j - s3[1], k - s3[2]);
+            const bool a1 = vb.contains(hi) && act(i, j, k) != 0;
+            const bool a0 = vb.contains(lo) && act(i - s3[0], j - s3[1], k - s3[2]) != 0;
+            if (!a0 && !a1) return;
+            maxC = std::max(maxC, std::abs(uv[d](i, j, k)) * r);
+          });
+        }
+      };
+      courant(in.u);
+      for (int a = 0; a < nPh; ++a)
+        if (own[a]) courant((*phaseU)[a][l]->views());
+    }
     // Step 4. The update of every valid cell: eq. 24, eq. 26 (eq. 25 is its 1 − ΣΛ̃),
     // eq. 27.
     const View L = frac[l].view();
@@ -334,6 +356,7 @@ VofStepStats VofAdvection<D>::advanceWith(LevelData<D>& frac, Real dt, const Vel
   s.maxExcessBeforeFloor = mpi::allMax(maxL);
   s.flooredVolume = mpi::orderedSum(boxIds, flooredByBox, frac.layout().size(), 1)[0];
   s.mixedCells = mpi::allSumInt(mixed);
+  s.maxCourant = mpi::allMax(maxC);
   return s;
 }
 

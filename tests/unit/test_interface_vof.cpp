@@ -483,3 +483,28 @@ TEST_CASE("vof: a phase with face velocities of its own moves apart from the oth
   CHECK(sumErr <= 1e-13);
   CHECK(solidKept);
 }
+
+TEST_CASE("vof: the step reports its Courant number where the fractions can change", "[interface][vof]") {
+  // VofStepStats::maxCourant: max |u_d| Δt/Δx_d over the faces next to a cell that can
+  // change (markActiveCells). A disk of radius 0.15 at (0.3, 0.5) in a field u_x = 0.3,
+  // except u_x = 50 on the faces with x > 0.8 (three cells beyond the marked band of the
+  // disk's edge at 0.45): the far field does not count, so the number is 0.3 Δt/Δx
+  // exactly; with the fast faces moved next to the disk it is 50 Δt/Δx.
+  const int n = 32;
+  const Real h = 1.0 / n;
+  auto run = [&](Real xFast) {
+    VofRun<2> r(n, 16, BCKind::Outflow);
+    fillBall<2>(r, {0.3, 0.5, 0}, 0.15);
+    interface::VofAdvection<2> vof(r.bc);
+    interface::VofAdvection<2>::FaceVelocities u(static_cast<std::size_t>(r.frac.numLocal()));
+    for (int l = 0; l < r.frac.numLocal(); ++l) {
+      u[l].define(grow(r.frac.validBox(l), 1));
+      forEachCell(u[l].u[0].box(), [&](int i, int j, int k) {
+        u[l].u[0](IntVect<2>::fromIJK(i, j, k), 0) = i * h > xFast ? 50.0 : 0.3;
+      });
+    }
+    return vof.advance(r.frac, 0.5 * h / 0.3, u).maxCourant;
+  };
+  CHECK(run(0.8) == Approx(0.5).epsilon(1e-14));
+  CHECK(run(0.35) == Approx(50 * 0.5 / 0.3).epsilon(1e-14));
+}
