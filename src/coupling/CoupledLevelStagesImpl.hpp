@@ -157,6 +157,14 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
       for (int d = 0; d < D; ++d) n(d) = sg * P[q](i, j, k, d);
       return n;
     };
+    // N > 2: the normal of the pair (a, b), out of a: the mean of a's outward and b's
+    // inward unit plane normals (each phase has its own planes); 0 where neither has one.
+    auto pairNormal = [&](int a, int b, int i, int j, int k) {
+      materials::Vec3 n = planeNormal(a, i, j, k), nb = planeNormal(b, i, j, k);
+      if (n.norm() > 0) n.normalize();
+      if (nb.norm() > 0) nb.normalize();
+      return materials::Vec3(n - nb);
+    };
     forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
       // Step 1. The cell's pairs of phases and their normals (out of the first of each):
       // in a mixed cell from the tⁿ planes; in a cell full of phase c whose face is the
@@ -200,13 +208,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
           const int a = std::min(x, y), b = std::max(x, y);
           for (int q = 0; q < np; ++q)
             if (pairs[q].a == a && pairs[q].b == b) return q;
-          materials::Vec3 n = planeNormal(a, i, j, k);
-          if (N > 2) {  // the mean of a's outward and b's inward unit normals
-            materials::Vec3 nb = planeNormal(b, i, j, k);
-            if (n.norm() > 0) n.normalize();
-            if (nb.norm() > 0) nb.normalize();
-            n -= nb;
-          }
+          const materials::Vec3 n = N > 2 ? pairNormal(a, b, i, j, k) : planeNormal(a, i, j, k);
           if (!(n.norm() > 0)) return -1;  // no plane (§6.2.2's estimate)
           pairs[np] = Pair{a, b, n};
           return np++;
@@ -274,10 +276,7 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
         const MaterialPhase<D>* m = phases_[a].material.get();
         if (!m || empty(L(i, j, k, a))) continue;
         if (pairOf[a] >= 0 && (pairs[pairOf[a]].a == vac || pairs[pairOf[a]].b == vac)) continue;
-        materials::Vec3 n = planeNormal(a, i, j, k), nv = planeNormal(vac, i, j, k);
-        if (n.norm() > 0) n.normalize();
-        if (nv.norm() > 0) nv.normalize();
-        n -= nv;  // the mean of a's outward and the vacuum's inward normals, as above
+        materials::Vec3 n = pairNormal(a, vac, i, j, k);
         if (!(n.norm() > 0)) continue;
         n.normalize();
         const Mat3 R = interfaceRotation(n);

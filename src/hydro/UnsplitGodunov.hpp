@@ -123,6 +123,7 @@ class UnsplitGodunov {
     /// have an absent side, get the flux 0 without a solve.
     bool restricted = false;
     std::vector<int> spanLo, spanHi;
+    int spanJ0 = 0, spanK0 = 0, spanNj = 0;  ///< the rows' first j and k, and rows per k
     void define(const Box<D>& v);
   };
   /// The span of cells [lo, hi] of row (j, k) of valid grown by 1 (restricted only).

@@ -172,6 +172,9 @@ void UnsplitGodunov<D, Physics>::primitivesAndTrace(const Box<D>& valid, ConstVi
     int lo[3], hi[3];
     boxBounds3(c1, lo, hi);
     const std::size_t rows = static_cast<std::size_t>(hi[1] - lo[1] + 1) * static_cast<std::size_t>(hi[2] - lo[2] + 1);
+    ws_.spanJ0 = lo[1];
+    ws_.spanK0 = lo[2];
+    ws_.spanNj = hi[1] - lo[1] + 1;
     ws_.spanLo.assign(rows, 0);
     ws_.spanHi.assign(rows, -1);
     std::size_t r = 0;
@@ -231,10 +234,8 @@ void UnsplitGodunov<D, Physics>::primitivesAndTrace(const Box<D>& valid, ConstVi
 template <int D, class Physics>
   requires GodunovPhysics<Physics, D>
 std::pair<int, int> UnsplitGodunov<D, Physics>::span(int j, int k) const {
-  int lo[3], hi[3];
-  boxBounds3(grow(ws_.valid, 1), lo, hi);
-  const std::size_t r = static_cast<std::size_t>(k - lo[2]) * static_cast<std::size_t>(hi[1] - lo[1] + 1) +
-                        static_cast<std::size_t>(j - lo[1]);
+  const std::size_t r = static_cast<std::size_t>(k - ws_.spanK0) * static_cast<std::size_t>(ws_.spanNj) +
+                        static_cast<std::size_t>(j - ws_.spanJ0);
   return {ws_.spanLo[r], ws_.spanHi[r]};
 }
 

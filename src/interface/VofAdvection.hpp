@@ -142,6 +142,10 @@ class VofAdvection {
                            const std::vector<Planes>* planes0 = nullptr, const PhaseFaceVelocities* phaseU = nullptr,
                            const std::vector<char>* still = nullptr);
   advection::FaceVelocityCache<D>& cache();
+  /// The shape checks of the data overloads of advance (one entry per local box; face
+  /// velocities and tⁿ planes covering what the step reads, boxes marked still excepted).
+  static void requireStepInputs(const LevelData<D>& frac, const FaceVelocities& u, const std::vector<Planes>& planes0,
+                                const std::vector<char>* still);
 
   const PhysBC<D>& bc_;
   VofOptions opt_;

@@ -125,9 +125,8 @@ VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVel
 }
 
 template <int D>
-VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVelocities& u,
-                                      const std::vector<Planes>& planes0, const LevelData<D>* moduli,
-                                      const std::vector<char>* still) {
+void VofAdvection<D>::requireStepInputs(const LevelData<D>& frac, const FaceVelocities& u,
+                                        const std::vector<Planes>& planes0, const std::vector<char>* still) {
   CESF_REQUIRE(static_cast<int>(u.size()) == frac.numLocal() && static_cast<int>(planes0.size()) == frac.numLocal(),
                "VofAdvection::advance: one FaceVelocity and one set of planes per local box");
   CESF_REQUIRE(!still || static_cast<int>(still->size()) == frac.numLocal(),
@@ -139,6 +138,13 @@ VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVel
     for (const auto& p : planes0[l].planes)
       CESF_REQUIRE(p.box() == grow(frac.validBox(l), 1), "VofAdvection::advance: planes0 must be planesOfLevel(frac, 1)");
   }
+}
+
+template <int D>
+VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVelocities& u,
+                                      const std::vector<Planes>& planes0, const LevelData<D>* moduli,
+                                      const std::vector<char>* still) {
+  requireStepInputs(frac, u, planes0, still);
   return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli, &planes0, nullptr, still);
 }
 
@@ -146,25 +152,15 @@ template <int D>
 VofStepStats VofAdvection<D>::advance(LevelData<D>& frac, Real dt, const FaceVelocities& u,
                                       const std::vector<Planes>& planes0, const LevelData<D>* moduli,
                                       const PhaseFaceVelocities& phaseU, const std::vector<char>* still) {
-  CESF_REQUIRE(!still || static_cast<int>(still->size()) == frac.numLocal(),
-               "VofAdvection::advance: one still flag per local box");
+  requireStepInputs(frac, u, planes0, still);
   CESF_REQUIRE(static_cast<int>(phaseU.size()) == frac.nComp(), "VofAdvection::advance: one entry per phase in phaseU");
   for (const auto& pu : phaseU) {
     CESF_REQUIRE(static_cast<int>(pu.size()) == frac.numLocal(), "VofAdvection::advance: phaseU: one entry per local box");
-    for (int l = 0; l < frac.numLocal(); ++l)
+    for (int l = 0; l < frac.numLocal(); ++l) {
       CESF_REQUIRE(!pu[l] || frac.nComp() > 2, "VofAdvection::advance: a phase's own velocities need N > 2 phases");
-    for (int l = 0; l < frac.numLocal(); ++l)
       CESF_REQUIRE(!pu[l] || pu[l]->cells().contains(grow(frac.validBox(l), 1)),
                    "VofAdvection::advance: a phase's face velocities must cover the valid cells grown by 1");
-  }
-  CESF_REQUIRE(static_cast<int>(u.size()) == frac.numLocal() && static_cast<int>(planes0.size()) == frac.numLocal(),
-               "VofAdvection::advance: one FaceVelocity and one set of planes per local box");
-  for (int l = 0; l < frac.numLocal(); ++l) {
-    if (still && (*still)[l]) continue;  // its face velocities are not read
-    CESF_REQUIRE(u[l].cells().contains(grow(frac.validBox(l), 1)),
-                 "VofAdvection::advance: the face velocities must cover the valid cells grown by 1");
-    for (const auto& p : planes0[l].planes)
-      CESF_REQUIRE(p.box() == grow(frac.validBox(l), 1), "VofAdvection::advance: planes0 must be planesOfLevel(frac, 1)");
+    }
   }
   return advanceWith(frac, dt, [&](int l) { return u[l].views(); }, moduli, &planes0, &phaseU, still);
 }

@@ -135,8 +135,11 @@ void SolidPhysics::correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, co
           // half step, which no plastic state has (docs/method.md). A state inside the
           // surface is untouched.
           Mat3 sig = m.stress(s);
-          const Mat3 dev = sig - sig.trace() / 3 * Mat3::Identity();
-          if (opt_.returnCorrectedStates && std::sqrt(1.5 * dev.squaredNorm()) > m.flowStress(s.kappa)) {  // eq. (118) > 0
+          const auto beyondYield = [&] {  // eq. (118) > 0 from the stress in hand
+            const Mat3 dev = sig - sig.trace() / 3 * Mat3::Identity();
+            return std::sqrt(1.5 * dev.squaredNorm()) > m.flowStress(s.kappa);
+          };
+          if (opt_.returnCorrectedStates && beyondYield()) {
             s.Fp /= std::cbrt(s.Fp.determinant());  // det Fᵖ = 1 first, as the sources do (§6.2.3)
             s = m.plasticReturn(s).state;
             sig = m.stress(s);
