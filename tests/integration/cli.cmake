@@ -210,6 +210,17 @@ add_test(NAME coupled_triple_junction_1000_steps
   COMMAND $<TARGET_FILE:cesf> run ${CMAKE_SOURCE_DIR}/verification/three-phase/triple-junction.toml
           --set run.max_steps=1000 --set output.plot_interval=1000 --out ${CMAKE_BINARY_DIR}/test-triple-junction-1000 -q)
 set_tests_properties(coupled_triple_junction_1000_steps PROPERTIES TIMEOUT 300)
+# The same junction for the issue's 10^4 steps with the copper elastic (its yield stress
+# raised to 100 GPa, far above the 3.4 GPa of the gas): the three-phase cells, apertures,
+# interface problems and redistribution hold for the whole run; ledger within 1e-12
+# (10^4 steps of about an ulp each), the VOF Courant number <= 1. With the plastic copper
+# the run stops at step 2329 on a grid-scale mode of the solid's plastic flow
+# (verification/three-phase/README.md); about 2 minutes.
+add_test(NAME coupled_triple_junction_elastic_10000_steps
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_long_coupled.py $<TARGET_FILE:cesf>
+          ${CMAKE_SOURCE_DIR}/verification/three-phase/triple-junction.toml ${CMAKE_BINARY_DIR}/test-triple-junction-elastic
+          10000 1e-12 --set "material[0].sigma_Y=100" --set output.plot_interval=10000)
+set_tests_properties(coupled_triple_junction_elastic_10000_steps PROPERTIES TIMEOUT 600)
 # The 30° interface reaching the outflow boundary x = 100 (it used to trap a gas sliver in
 # the last column, whose density grew until it went negative at step 145): the run ends
 # at t = 10 with every state admissible and the ledger balanced (both checked by the run).
