@@ -15,8 +15,12 @@
 namespace cesf::advection {
 
 /// Per local box, the FaceVelocity of the valid box grown by `grow` cells at time t.
-/// A steady field is filled once; a time-dependent one again whenever t changes. The
-/// prescribed-velocity schemes (scalar advection, volume-of-fluid advection) share it.
+/// A steady field is filled once; a time-dependent one again whenever t changes, and one
+/// separable in time (VelocityField::separableInTime) from its shape at t = 0, filled
+/// once, times timeFactor(t): a product per face instead of the face averages' quadrature
+/// (12 evaluations of a trigonometric vector potential per 3D face), which the stable
+/// step's look-ahead asks for at three more times each step. The prescribed-velocity
+/// schemes (scalar advection, volume-of-fluid advection) share it.
 template <int D>
 class FaceVelocityCache {
  public:
@@ -29,13 +33,27 @@ class FaceVelocityCache {
     const std::size_t n = static_cast<std::size_t>(level.numLocal());
     if (cache_.size() != n) {
       cache_.assign(n, FaceVelocity<D>());
+      shape_.assign(n, FaceVelocity<D>());
       time_.assign(n, 0);
       valid_.assign(n, false);
     }
     const Box<D> cells = cesf::grow(level.validBox(l), grow);
     if (!valid_[l] || cache_[l].cells() != cells || (field_.timeDependent() && time_[l] != t)) {
       if (cache_[l].cells() != cells) cache_[l].define(cells);
-      fillFaceVelocity(cache_[l], field_, level.domain(), t);
+      if (field_.separableInTime()) {
+        if (shape_[l].cells() != cells) {
+          shape_[l].define(cells);
+          fillFaceVelocity(shape_[l], field_, level.domain(), Real(0));
+        }
+        const Real g = field_.timeFactor(t);
+        for (int d = 0; d < D; ++d) {
+          const ConstView s = shape_[l].u[d].view();
+          const View u = cache_[l].u[d].view();
+          forEachCell(cache_[l].u[d].box(), [&](int i, int j, int k) { u(i, j, k) = g * s(i, j, k); });
+        }
+      } else {
+        fillFaceVelocity(cache_[l], field_, level.domain(), t);
+      }
       time_[l] = t;
       valid_[l] = true;
     }
@@ -48,6 +66,7 @@ class FaceVelocityCache {
  private:
   const VelocityField& field_;
   std::vector<FaceVelocity<D>> cache_;
+  std::vector<FaceVelocity<D>> shape_;  ///< a field separable in time: its faces at t = 0
   std::vector<Real> time_;
   std::vector<bool> valid_;
 };

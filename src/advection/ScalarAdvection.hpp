@@ -85,7 +85,7 @@ class ScalarAdvection {
   AdvectionOptions opt_;
   const PhysBC<D>& bc_;
   AdvectionWorkspace ws_;
-  FaceVelocityCache<D> cache_;
+  mutable FaceVelocityCache<D> cache_;  ///< (stableDt's look-ahead fills it too)
 };
 
 }  // namespace cesf::advection

@@ -24,14 +24,12 @@ const FaceVelocity<D>& ScalarAdvection<D>::faceVelocity(const LevelData<D>& phi,
 
 template <int D>
 Real ScalarAdvection<D>::stableDt(const LevelData<D>& phi, Real t, Real cfl) const {
-  FaceVelocity<D> fv;
+  // (The cache: a field separable in time costs a product per face at each τ.)
   auto rateAt = [&](Real tau) {
     Real rate = 0;
-    for (int l = 0; l < phi.numLocal(); ++l) {
-      fv.define(phi.validBox(l));
-      fillFaceVelocity(fv, field_, phi.domain(), tau);
-      rate = std::max(rate, maxFaceRate<D>(fv, phi.validBox(l), phi.domain().dx(), opt_.scheme != Scheme::CTU));
-    }
+    for (int l = 0; l < phi.numLocal(); ++l)
+      rate = std::max(rate, maxFaceRate<D>(cache_.get(phi, l, ghostWidth() - 1, tau), phi.validBox(l),
+                                           phi.domain().dx(), opt_.scheme != Scheme::CTU));
     return mpi::allMax(rate);
   };
   const Real dt1 = lookAheadStableDt(rateAt, t, field_.timeDependent());

@@ -12,6 +12,8 @@ using Vec3 = std::array<Real, 3>;
 VelocityField::~VelocityField() = default;
 bool VelocityField::divergenceFree() const { return true; }
 bool VelocityField::timeDependent() const { return false; }
+bool VelocityField::separableInTime() const { return false; }
+Real VelocityField::timeFactor(Real) const { return 1; }
 bool VelocityField::hasStreamFunction() const { return false; }
 bool VelocityField::hasVectorPotential() const { return false; }
 Real VelocityField::streamFunction(const Vec3&, Real) const {
@@ -114,15 +116,17 @@ class SingleVortexField final : public VelocityField {
  public:
   explicit SingleVortexField(Real period) : period_(period) {}
   Vec3 at(const Vec3& x, Real t) const override {
-    const Real g = std::cos(kPi * t / period_);
+    const Real g = timeFactor(t);
     const Real sx = std::sin(kPi * x[0]), sy = std::sin(kPi * x[1]);
     return {sx * sx * std::sin(2 * kPi * x[1]) * g, -sy * sy * std::sin(2 * kPi * x[0]) * g, 0};
   }
   bool timeDependent() const override { return true; }
+  bool separableInTime() const override { return true; }
+  Real timeFactor(Real t) const override { return std::cos(kPi * t / period_); }
   bool hasStreamFunction() const override { return true; }
   Real streamFunction(const Vec3& x, Real t) const override {
     const Real sx = std::sin(kPi * x[0]), sy = std::sin(kPi * x[1]);
-    return sx * sx * sy * sy / kPi * std::cos(kPi * t / period_);
+    return sx * sx * sy * sy / kPi * timeFactor(t);
   }
   bool hasVectorPotential() const override { return true; }
   Vec3 vectorPotential(const Vec3& x, Real t) const override { return {0, 0, streamFunction(x, t)}; }
@@ -137,16 +141,18 @@ class DeformationField final : public VelocityField {
  public:
   explicit DeformationField(Real period) : period_(period) {}
   Vec3 at(const Vec3& x, Real t) const override {
-    const Real g = std::cos(kPi * t / period_);
+    const Real g = timeFactor(t);
     const Real s1[3] = {std::sin(kPi * x[0]), std::sin(kPi * x[1]), std::sin(kPi * x[2])};
     const Real s2[3] = {std::sin(2 * kPi * x[0]), std::sin(2 * kPi * x[1]), std::sin(2 * kPi * x[2])};
     return {2 * s1[0] * s1[0] * s2[1] * s2[2] * g, -s2[0] * s1[1] * s1[1] * s2[2] * g,
             -s2[0] * s2[1] * s1[2] * s1[2] * g};
   }
   bool timeDependent() const override { return true; }
+  bool separableInTime() const override { return true; }
+  Real timeFactor(Real t) const override { return std::cos(kPi * t / period_); }
   bool hasVectorPotential() const override { return true; }
   Vec3 vectorPotential(const Vec3& x, Real t) const override {
-    const Real g = std::cos(kPi * t / period_) / kPi;
+    const Real g = timeFactor(t) / kPi;
     const Real s1[3] = {std::sin(kPi * x[0]), std::sin(kPi * x[1]), std::sin(kPi * x[2])};
     return {0, -g * s1[0] * s1[0] * s1[2] * s1[2] * std::sin(2 * kPi * x[1]),
             g * s1[0] * s1[0] * s1[1] * s1[1] * std::sin(2 * kPi * x[2])};

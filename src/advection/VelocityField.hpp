@@ -63,6 +63,13 @@ class VelocityField {
   virtual bool divergenceFree() const;
   /// True when v depends on t (face velocities must then be recomputed each step).
   virtual bool timeDependent() const;
+  /// True when v(x, t) = timeFactor(t) v(x, 0) with timeFactor(0) = 1: the field's shape
+  /// is steady and only its amplitude changes (the reversed vortex and the deformation
+  /// flow, g = cos(πt/T)). FaceVelocityCache then evaluates the faces once, at t = 0,
+  /// and each later time is one product per face (the face averages are linear in v).
+  virtual bool separableInTime() const;
+  /// The amplitude g(t) of a field separable in time (1 otherwise).
+  virtual Real timeFactor(Real t) const;
 
   /// Whether the x-y flow has a stream function psi (u = dpsi/dy, v = -dpsi/dx) on
   /// the plane z = 0, used for the face averages of D = 2 grids.

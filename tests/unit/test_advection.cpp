@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "advection/FaceVelocityCache.hpp"
 #include "advection/FaceVelocityImpl.hpp"
 #include "core/Error.hpp"
 #include "test_advection_helpers.hpp"
@@ -205,6 +206,82 @@ TEST_CASE("Advection: face velocities are discretely divergence-free", "[advecti
       // <= 128 eps |A| / h^2.
       report("  3D max|div u| = %.3e (bound %.3e)\n", m, 128 * kEps * c.maxA / (hx * hx));
       CHECK(m <= 128 * kEps * c.maxA / (hx * hx));
+    }
+  }
+}
+
+namespace {
+
+/// A field separable in time, g(t) = cos(t), whose face averages are counted: the
+/// cache must evaluate them once per face for the whole run (its look-ahead asks for
+/// several times a step), or once per face and time when `separable` is false.
+class CountingField final : public VelocityField {
+ public:
+  explicit CountingField(bool separable) : separable_(separable) {}
+  std::array<Real, 3> at(const std::array<Real, 3>& x, Real t) const override {
+    return {std::cos(t) * (1 + x[1]), 0, 0};
+  }
+  Real faceNormal(int d, const std::array<Real, 3>& lo, const std::array<Real, 3>& h, int D,
+                  Real t) const override {
+    ++calls;
+    return VelocityField::faceNormal(d, lo, h, D, t);
+  }
+  bool timeDependent() const override { return true; }
+  bool separableInTime() const override { return separable_; }
+  Real timeFactor(Real t) const override { return std::cos(t); }
+  mutable long calls = 0;
+
+ private:
+  bool separable_;
+};
+
+}  // namespace
+
+TEST_CASE("Advection: a field separable in time is its t = 0 faces times g(t), evaluated once",
+          "[advection]") {
+  SECTION("the values: the cache against the faces filled at t") {
+    // 2D single vortex (stream function) and 3D deformation (vector potential). The two
+    // differ only in where g enters the rounding: each face average is accurate to its
+    // own round-off (2D: 8 eps / (pi h) as above; 3D: 16 eps |A| / h, |A| <= 1/pi, as
+    // in the divergence test), so they agree to twice that.
+    auto check = [&](auto dimTag, const VelocityField& f, Real bound) {
+      constexpr int D = decltype(dimTag)::value;
+      const int n = 16;
+      const auto dom = unitDomain<D>(cube<D>(n), allPeriodic<D>(false));
+      BoxLayout<D> lay(dom, 8, 1);
+      LevelData<D> phi(lay, 1, 1);
+      FaceVelocityCache<D> cache(f);
+      for (Real t : {0.0, 0.3, 0.77, 1.9}) {
+        Real m = 0;
+        for (int l = 0; l < phi.numLocal(); ++l) {
+          const FaceVelocity<D>& got = cache.get(phi, l, 1, t);
+          FaceVelocity<D> direct;
+          direct.define(got.cells());
+          fillFaceVelocity(direct, f, dom, t);
+          for (int d = 0; d < D; ++d)
+            forEachCell(direct.u[d].box(), [&](int i, int j, int k) {
+              const IntVect<D> c = IntVect<D>::fromIJK(i, j, k);
+              m = std::max(m, std::fabs(got.u[d](c) - direct.u[d](c)));
+            });
+        }
+        report("  D = %d, t = %.2f: max|g(t) U - u(t)| = %.3e (bound %.3e)\n", D, t, m, bound);
+        CHECK(m <= bound);
+      }
+    };
+    const Real h = 1.0 / 16;
+    check(std::integral_constant<int, 2>{}, *analytic("single-vortex", 2.0), 2 * 8 * kEps / (kPi * h));
+    check(std::integral_constant<int, 3>{}, *analytic("deformation", 3.0), 2 * 16 * kEps / (kPi * h));
+  }
+  SECTION("the cost: one evaluation per face for any number of times") {
+    const auto dom = unitDomain<2>(cube<2>(8), allPeriodic<2>(false));
+    BoxLayout<2> lay(dom, 8, 1);
+    LevelData<2> phi(lay, 1, 1);
+    const long faces = 2 * 11 * 10;  // the 8 x 8 cells grown by 1: 11 x 10 faces in each of 2 directions
+    for (bool separable : {true, false}) {
+      CountingField f(separable);
+      FaceVelocityCache<2> cache(f);
+      for (Real t : {0.0, 0.25, 0.5, 0.25}) cache.get(phi, 0, 1, t);
+      CHECK(f.calls == (separable ? faces : 4 * faces));  // four fills: t changes at each call
     }
   }
 }
