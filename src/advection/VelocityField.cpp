@@ -111,18 +111,32 @@ class RotationField final : public VelocityField {
   Vec3 c_, w_;
 };
 
-/// The reversed single vortex, psi = sin^2(pi x) sin^2(pi y)/pi cos(pi t/T).
-class SingleVortexField final : public VelocityField {
+/// A field reversed in time, v(x, t) = cos(πt/T) v(x, 0): the shape returns at t = T.
+class ReversedField : public VelocityField {
  public:
-  explicit SingleVortexField(Real period) : period_(period) {}
-  Vec3 at(const Vec3& x, Real t) const override {
-    const Real g = timeFactor(t);
-    const Real sx = std::sin(kPi * x[0]), sy = std::sin(kPi * x[1]);
-    return {sx * sx * std::sin(2 * kPi * x[1]) * g, -sy * sy * std::sin(2 * kPi * x[0]) * g, 0};
-  }
+  explicit ReversedField(Real period) : period_(period) {}
   bool timeDependent() const override { return true; }
   bool separableInTime() const override { return true; }
   Real timeFactor(Real t) const override { return std::cos(kPi * t / period_); }
+
+ private:
+  Real period_;
+};
+
+/// The single vortex's (u, v) = (sin²(πx) sin(2πy), −sin(2πx) sin²(πy)) times g.
+std::array<Real, 2> vortexXY(const Vec3& x, Real g) {
+  const Real sx = std::sin(kPi * x[0]), sy = std::sin(kPi * x[1]);
+  return {sx * sx * std::sin(2 * kPi * x[1]) * g, -sy * sy * std::sin(2 * kPi * x[0]) * g};
+}
+
+/// The reversed single vortex, psi = sin^2(pi x) sin^2(pi y)/pi cos(pi t/T).
+class SingleVortexField final : public ReversedField {
+ public:
+  using ReversedField::ReversedField;
+  Vec3 at(const Vec3& x, Real t) const override {
+    const std::array<Real, 2> uv = vortexXY(x, timeFactor(t));
+    return {uv[0], uv[1], 0};
+  }
   bool hasStreamFunction() const override { return true; }
   Real streamFunction(const Vec3& x, Real t) const override {
     const Real sx = std::sin(kPi * x[0]), sy = std::sin(kPi * x[1]);
@@ -130,16 +144,13 @@ class SingleVortexField final : public VelocityField {
   }
   bool hasVectorPotential() const override { return true; }
   Vec3 vectorPotential(const Vec3& x, Real t) const override { return {0, 0, streamFunction(x, t)}; }
-
- private:
-  Real period_;
 };
 
 /// LeVeque's 3D deformation field; A = g/pi (0, -sin^2(pi x) sin^2(pi z) sin(2 pi y),
 /// sin^2(pi x) sin^2(pi y) sin(2 pi z)), g = cos(pi t/T).
-class DeformationField final : public VelocityField {
+class DeformationField final : public ReversedField {
  public:
-  explicit DeformationField(Real period) : period_(period) {}
+  using ReversedField::ReversedField;
   Vec3 at(const Vec3& x, Real t) const override {
     const Real g = timeFactor(t);
     const Real s1[3] = {std::sin(kPi * x[0]), std::sin(kPi * x[1]), std::sin(kPi * x[2])};
@@ -147,9 +158,6 @@ class DeformationField final : public VelocityField {
     return {2 * s1[0] * s1[0] * s2[1] * s2[2] * g, -s2[0] * s1[1] * s1[1] * s2[2] * g,
             -s2[0] * s2[1] * s1[2] * s1[2] * g};
   }
-  bool timeDependent() const override { return true; }
-  bool separableInTime() const override { return true; }
-  Real timeFactor(Real t) const override { return std::cos(kPi * t / period_); }
   bool hasVectorPotential() const override { return true; }
   Vec3 vectorPotential(const Vec3& x, Real t) const override {
     const Real g = timeFactor(t) / kPi;
@@ -157,9 +165,41 @@ class DeformationField final : public VelocityField {
     return {0, -g * s1[0] * s1[0] * s1[2] * s1[2] * std::sin(2 * kPi * x[1]),
             g * s1[0] * s1[0] * s1[1] * s1[1] * std::sin(2 * kPi * x[2])};
   }
+};
+
+/// The 3D shear flow of Liovic et al. (2006; Owkes & Desjardins 2014): the reversed single
+/// vortex in x-y with an axial w = (1 − 2r)² g, r the distance from the axis x = y = ½,
+/// g = cos(πt/T). w depends on x, y alone, so ∇·v = 0. Vector potential A = g (0, W, ψ):
+/// A_z = ψ = sin²(πx) sin²(πy)/π gives u, v (A_y has no z-dependence); A_y = W(x, y) =
+/// ∫ from x = 0 of (1 − 2r)² dx gives ∂A_y/∂x = w. With a = x − ½, b = y − ½,
+/// (1 − 2r)² = 1 − 4r + 4a² + 4b², and ∫ √(s² + b²) ds = s r/2 + (b²/2) ln(s + r).
+class ShearField final : public ReversedField {
+ public:
+  using ReversedField::ReversedField;
+  Vec3 at(const Vec3& x, Real t) const override {
+    const Real g = timeFactor(t);
+    const std::array<Real, 2> uv = vortexXY(x, g);
+    const Real a = x[0] - Real(0.5), b = x[1] - Real(0.5), q = 1 - 2 * std::sqrt(a * a + b * b);
+    return {uv[0], uv[1], q * q * g};
+  }
+  bool hasVectorPotential() const override { return true; }
+  Vec3 vectorPotential(const Vec3& x, Real t) const override {
+    const Real g = timeFactor(t);
+    const Real sx = std::sin(kPi * x[0]), sy = std::sin(kPi * x[1]);
+    const Real b = x[1] - Real(0.5);
+    return {0, g * (primitive(x[0] - Real(0.5), b) - primitive(Real(-0.5), b)), g * sx * sx * sy * sy / kPi};
+  }
 
  private:
-  Real period_;
+  /// P(s) = s + 4b²s + 4s³/3 − 4 (s r/2 + (b²/2) ln(s + r)), r = √(s² + b²): the
+  /// antiderivative in s of (1 − 2r)². For s < 0, s + r = b²/(r − s) (no cancellation);
+  /// at b = 0 the logarithm's term is its limit 0.
+  static Real primitive(Real s, Real b) {
+    const Real b2 = b * b, r = std::sqrt(s * s + b2);
+    Real logTerm = 0;
+    if (b2 > 0) logTerm = Real(0.5) * b2 * (s >= 0 ? std::log(s + r) : std::log(b2) - std::log(r - s));
+    return s + 4 * b2 * s + Real(4) / 3 * s * s * s - 4 * (Real(0.5) * s * r + logTerm);
+  }
 };
 
 }  // namespace
@@ -172,6 +212,8 @@ Registry<AnalyticFieldEntry>& analyticFields() {
            [](Real T) { return std::make_unique<SingleVortexField>(T); }},
           {"deformation", "LeVeque's 3D deformation flow in the unit cube (zero on z = 0)",
            [](Real T) { return std::make_unique<DeformationField>(T); }},
+          {"shear", "Liovic et al.'s 3D shear flow: the single vortex in x-y and w = (1 - 2r)^2 along z",
+           [](Real T) { return std::make_unique<ShearField>(T); }},
       });
   return r;
 }

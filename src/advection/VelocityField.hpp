@@ -24,6 +24,9 @@ namespace cesf::advection {
 ///   cube, u = 2 sin^2(pi x) sin(2 pi y) sin(2 pi z) g, v = -sin(2 pi x) sin^2(pi y)
 ///   sin(2 pi z) g, w = -sin(2 pi x) sin(2 pi y) sin^2(pi z) g, g = cos(pi t / period).
 ///   It vanishes on the plane z = 0, so in D < 3 runs it is zero.
+/// - kind "analytic", name "shear": the 3D shear flow of Liovic et al. (2006), the single
+///   vortex's u = sin^2(pi x) sin(2 pi y) g, v = -sin(2 pi x) sin^2(pi y) g and an axial
+///   w = (1 - 2r)^2 g, r = sqrt((x - 1/2)^2 + (y - 1/2)^2), g = cos(pi t / period).
 struct VelocitySpec {
   std::string kind = "uniform";
   std::array<Real, 3> value{};

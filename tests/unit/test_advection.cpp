@@ -115,6 +115,7 @@ TEST_CASE("Advection: stream functions and vector potentials reproduce the veloc
   fields.push_back(rotation({0.4, 0.5, 0.6}, {0.3, -0.5, 1.0}));
   fields.push_back(analytic("single-vortex", 1.0));
   fields.push_back(analytic("deformation", 1.5));
+  fields.push_back(analytic("shear", 3.0));
   const std::array<Real, 3> x{0.31, 0.77, 0.18};
   const Real t = 0.2;
   for (const auto& f : fields) {
@@ -194,6 +195,8 @@ TEST_CASE("Advection: face velocities are discretely divergence-free", "[advecti
     // |A| = |r|^2/2 |omega| <= (3 * 0.6^2)/2 * 1.16.
     cases.push_back({rotation({0.4, 0.5, 0.6}, {0.3, -0.5, 1.0}), 0.63});
     cases.push_back({analytic("deformation", 1.0), 1 / kPi});
+    // |A_y| = |∫ (1 - 2r)^2 dx| <= 1 ((1 - 2r)^2 <= 1 for r <= 1), |A_z| <= 1/pi.
+    cases.push_back({analytic("shear", 1.0), 1.1});
     for (auto& c : cases) {
       FaceVelocity<3> fv;
       fv.define(dom.box());
