@@ -145,8 +145,9 @@ class MaterialPhase {
   virtual void sources(int l, ConstView U0, View U1, Real dt) = 0;
   /// Where they enter the step.
   virtual SourcePlacement sourcePlacement() const = 0;
-  /// The signal rate max_d (|v_d| + c)/Δx_d of one cell.
-  virtual Real maxRate(int l, int i, int j, int k) const = 0;
+  /// The largest signal rate max_d (|v_d| + c)/Δx_d over `cells` of box l (a box, not a
+  /// cell, per call: the step's rate is taken over rows of cells, not cell by cell).
+  virtual Real maxRate(int l, const Box<D>& cells) const = 0;
   /// U of the absent state.
   virtual void absentConserved(Real* U) const = 0;
   /// The level passes that keep the phase's constraints after the coupled step, given

@@ -151,10 +151,24 @@ Real CoupledLevel<D>::stableDt(Real cfl) {
       if (!m) continue;
       for (int l = 0; l < frac_.numLocal(); ++l) {
         const ConstView L = frac_[l].constView();
-        // §5.4: the phase's rate over the cells it occupies, fractions not weighed in.
-        forEachCell(frac_.validBox(l), [&](int i, int j, int k) {
-          if (L(i, j, k, a) > 0) rate = std::max(rate, m->maxRate(l, i, j, k));
-        });
+        // §5.4: the phase's rate over the cells it occupies, fractions not weighed in: over
+        // each row's runs of such cells, in the cells' order (a state the phase refuses is
+        // reported at the same cell), one call per run rather than per cell.
+        const Box<D>& vb = frac_.validBox(l);
+        int lo[3], hi[3];
+        boxBounds3(vb, lo, hi);
+        for (int k = lo[2]; k <= hi[2]; ++k)
+          for (int j = lo[1]; j <= hi[1]; ++j)
+            for (int i = lo[0]; i <= hi[0];) {
+              if (!(L(i, j, k, a) > 0)) {
+                ++i;
+                continue;
+              }
+              const int i0 = i;
+              while (i <= hi[0] && L(i, j, k, a) > 0) ++i;
+              const Box<D> run(IntVect<D>::fromIJK(i0, j, k), IntVect<D>::fromIJK(i - 1, j, k));
+              rate = std::max(rate, m->maxRate(l, run));
+            }
       }
     }
   });

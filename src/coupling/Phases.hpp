@@ -204,9 +204,8 @@ class PhysicsPhase final : public MaterialPhase<D> {
     }
   }
 
-  Real maxRate(int l, int i, int j, int k) const override {
-    const Box<D> one(IntVect<D>::fromIJK(i, j, k), IntVect<D>::fromIJK(i, j, k));
-    return phys_->template maxRate<D>(one, U_[l].view(), U_.domain().dx());
+  Real maxRate(int l, const Box<D>& cells) const override {
+    return phys_->template maxRate<D>(cells, U_[l].view(), U_.domain().dx());
   }
 
   void ownFlux(int l, int i, int j, int k, const materials::Vec3& n, Real* F) const override {
