@@ -4,7 +4,9 @@
 /// conditions, scheme options, output schedule; and the run-time checks.
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -148,6 +150,24 @@ void checkFinite(const LevelData<D>& ld, const std::vector<std::string>& names, 
   std::optional<RunError> bad;
   for (int l = 0; l < ld.numLocal() && !bad; ++l) {
     ConstView v = ld[l].view();
+    // Every row at once first (a branch-free test of the exponent bits, which the compiler
+    // vectorizes; this runs after every step on every phase); the cells one by one, for
+    // the message, only in a box that has a value that is not finite.
+    static_assert(sizeof(Real) == sizeof(std::uint64_t));
+    constexpr std::uint64_t kExponent = 0x7ff0000000000000;  // all set: ±∞ or NaN
+    bool finite = true;
+    int lo[3], hi[3];
+    boxBounds3(ld.validBox(l), lo, hi);
+    for (int n = 0; n < ld.nComp(); ++n)
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j) {
+          const Real* r = v.row(j, k, n) + (lo[0] - v.lo[0]);
+          bool rowFinite = true;
+          for (int i = 0; i <= hi[0] - lo[0]; ++i)
+            rowFinite &= (std::bit_cast<std::uint64_t>(r[i]) & kExponent) != kExponent;
+          finite = finite && rowFinite;
+        }
+    if (finite) continue;
     for (int n = 0; n < ld.nComp() && !bad; ++n)
       forEachCell(ld.validBox(l), [&](int i, int j, int k) {
         if (!bad && !std::isfinite(v(i, j, k, n))) {
