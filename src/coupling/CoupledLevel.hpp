@@ -339,6 +339,13 @@ class CoupledLevel {
       return v;
     }
   };
+  /// Per material phase, the scratch of one box's Steps 6–7 (the CTU fluxes and the
+  /// masks), reused from box to box: every value is written before it is read.
+  struct BoxScratch {
+    hydro::BoxFluxes<D> F;
+    FArray<D> present, first;
+  };
+  std::vector<BoxScratch> scratch_;
   LevelData<D> vField_, frac0_;
   std::vector<LevelData<D>> uref_, deficit_, weights_;
   std::vector<std::vector<BoxApertures>> aps_;

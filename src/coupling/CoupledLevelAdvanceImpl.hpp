@@ -271,21 +271,28 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       // F^B to estimate (its F^B stays unread), every cell of its stencil present and none
       // first-order.
       const bool pure = pure_[l] == a;
-      FArray<D> has, FB;
-      if (!pure) {
-        has = detail::copyOf(hasFB_[a][l]);
-        FB = detail::copyOf(fB_[a][l]);
-        rep.unresolvedFB += estimateMissingBoundaryFlux<D>(vb, nc, AB.view(), has.view(), FB.view());
-      }
+      // (In place: F^B and its flags are not read after this step's update.)
+      const FArray<D>& FB = fB_[a][l];
+      if (!pure)
+        rep.unresolvedFB += estimateMissingBoundaryFlux<D>(vb, nc, AB.view(), hasFB_[a][l].view(), fB_[a][l].view());
       timers_.apertures += sw.lap();
-      // Step 6. The phase's own CTU fluxes on its present and extended cells (§4.2).
+      // Step 6. The phase's own CTU fluxes on its present and extended cells (§4.2), into
+      // the phase's scratch arrays (every value written below).
       const Box<D> gm = grow(vb, m->ghost());
-      FArray<D> present(gm, 1, pure ? 1.0 : 0.0), first(gm, 1, 0.0);
-      if (!pure) phaseMasks<D>(gm, cls_[a][l].constView(), m->reach(), present.view(), first.view());
+      FArray<D>& present = scratch_[a].present;
+      FArray<D>& first = scratch_[a].first;
+      present.reshape(gm, 1);
+      first.reshape(gm, 1);
+      if (pure) {
+        present.setVal(1);
+        first.setVal(0);
+      } else {
+        phaseMasks<D>(gm, cls_[a][l].constView(), m->reach(), present.view(), first.view());
+      }
       hydro::CellMasks masks;
       masks.present = present.view();
       masks.firstOrder = first.view();
-      hydro::BoxFluxes<D> F;
+      hydro::BoxFluxes<D>& F = scratch_[a].F;
       m->computeFluxes(l, masks, dt, F);
       timers_.fluxes += sw.lap();
       // Step 7a. The hybrid update and the deficits (eqs. 11, 13–15); Uⁿ read in place

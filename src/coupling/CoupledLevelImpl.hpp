@@ -119,6 +119,7 @@ CoupledLevel<D>::CoupledLevel(const BoxLayout<D>& layout, std::vector<CoupledPha
   // The step's arrays, kept across steps (CoupledLevel.hpp).
   vField_ = LevelData<D>(layout, 3, 2);
   frac0_ = LevelData<D>(layout, N, frac_.ghost());
+  scratch_.resize(N);
   uref_.resize(N);
   deficit_.resize(N);
   weights_.resize(N);

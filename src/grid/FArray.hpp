@@ -164,6 +164,17 @@ class FArray {
     box_ = box;
   }
 
+  /// Makes this a scratch array of `ncomp` components on `box` without clearing it: moved
+  /// there (rebox) when it has that shape, defined otherwise. The caller writes every
+  /// value it reads (the values left are the last box's).
+  void reshape(const Box<D>& box, int ncomp) {
+    if (box_ == box && ncomp_ == ncomp) return;
+    if (ncomp_ == ncomp && box_.size() == box.size() && box_.type() == box.type())
+      rebox(box);
+    else
+      define(box, ncomp);
+  }
+
   const Box<D>& box() const { return box_; }
   int nComp() const { return ncomp_; }
   std::size_t size() const { return data_.size(); }

@@ -78,14 +78,7 @@ inline T* rowAt(const ArrayView<T>& v, int i0, int j, int k, int n) {
 
 template <int D>
 void BoxFluxes<D>::define(const Box<D>& cells, int nComp) {
-  for (int d = 0; d < D; ++d) {
-    const Box<D> fb = surroundingNodes(cells, d);
-    if (f[d].box() == fb && f[d].nComp() == nComp) continue;
-    if (f[d].nComp() == nComp && f[d].box().size() == fb.size() && f[d].box().type() == fb.type())
-      f[d].rebox(fb);  // same shape: every face is written before it is read
-    else
-      f[d].define(fb, nComp);
-  }
+  for (int d = 0; d < D; ++d) f[d].reshape(surroundingNodes(cells, d), nComp);  // every face is written before it is read
 }
 
 template <int D, class Physics>
