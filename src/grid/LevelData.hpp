@@ -50,12 +50,19 @@ class LevelData {
   /// Fills ghost cells of components [c0, c0+nc) from neighbouring valid cells;
   /// the other components are untouched. Collective: every rank of the
   /// communicator calls it (also a rank that owns no box).
-  void exchange(int c0, int nc);
-  void exchange() { exchange(0, ncomp_); }
+  void exchange(int c0, int nc) { exchange(c0, nc, nullptr); }
+  void exchange() { exchange(0, ncomp_, nullptr); }
+  /// The exchange of all components into the boxes b of the layout with into[b] != 0
+  /// only (the same flags on every rank): the ghosts of the other boxes keep their
+  /// values. For a step that reads the ghosts of some boxes only. Collective.
+  void exchangeInto(const std::vector<char>& into) { exchange(0, ncomp_, &into); }
   /// The cached plan (built on first use).
   const Copier<D>& copier() const;
 
  private:
+  /// exchange(c0, nc), into the boxes `into` flags (all when null).
+  void exchange(int c0, int nc, const std::vector<char>* into);
+
   BoxLayout<D> layout_;
   int ncomp_ = 0;
   IntVect<D> ghost_;

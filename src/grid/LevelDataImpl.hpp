@@ -90,37 +90,50 @@ inline void copyShifted(FArray<D>& dst, const FArray<D>& src, const Box<D>& regi
 }  // namespace detail
 
 template <int D>
-void LevelData<D>::exchange(int c0, int nc) {
+void LevelData<D>::exchange(int c0, int nc, const std::vector<char>* into) {
   CESF_REQUIRE(c0 >= 0 && nc >= 0 && c0 + nc <= ncomp_, "LevelData::exchange: component range out of bounds");
+  CESF_REQUIRE(!into || static_cast<int>(into->size()) == layout_.size(), "LevelData::exchange: one flag per box");
   const Copier<D>& cp = copier();
   MPI_Comm comm = mpi::comm();
   const int tag = 7101;
+  // The ops into the flagged boxes (all without flags); sender and receiver skip the same.
+  auto wanted = [&](const CopyOp<D>& op) { return !into || (*into)[static_cast<std::size_t>(op.dst)] != 0; };
+  auto cellsOf = [&](const typename Copier<D>::Peer& peer) {
+    if (!into) return peer.cells;
+    std::size_t n = 0;
+    for (const auto& op : peer.ops)
+      if (wanted(op)) n += static_cast<std::size_t>(op.dstRegion.numPts());
+    return n;
+  };
   // Step 1. Post the receives.
   std::vector<std::vector<Real>> rbuf(cp.recvs().size()), sbuf(cp.sends().size());
   std::vector<MPI_Request> rreq(cp.recvs().size()), sreq(cp.sends().size());
   for (std::size_t p = 0; p < cp.recvs().size(); ++p) {
-    rbuf[p].resize(cp.recvs()[p].cells * nc);
+    rbuf[p].resize(cellsOf(cp.recvs()[p]) * nc);
     CESF_REQUIRE(rbuf[p].size() <= static_cast<std::size_t>(INT32_MAX), "LevelData::exchange: message too large");
     MPI_Irecv(rbuf[p].data(), static_cast<int>(rbuf[p].size()), MPI_DOUBLE, cp.recvs()[p].rank, tag, comm, &rreq[p]);
   }
   // Step 2. Pack and send; the source cells are the dst region shifted back, packed
   // in the dst region's order so the receiver unpacks cell for cell.
   for (std::size_t p = 0; p < cp.sends().size(); ++p) {
-    sbuf[p].resize(cp.sends()[p].cells * nc);
+    sbuf[p].resize(cellsOf(cp.sends()[p]) * nc);
     CESF_REQUIRE(sbuf[p].size() <= static_cast<std::size_t>(INT32_MAX), "LevelData::exchange: message too large");
     Real* out = sbuf[p].data();
-    for (const auto& op : cp.sends()[p].ops) out = detail::pack(data_[localIndex(op.src)], op.srcRegion(), c0, nc, out);
+    for (const auto& op : cp.sends()[p].ops)
+      if (wanted(op)) out = detail::pack(data_[localIndex(op.src)], op.srcRegion(), c0, nc, out);
     MPI_Isend(sbuf[p].data(), static_cast<int>(sbuf[p].size()), MPI_DOUBLE, cp.sends()[p].rank, tag, comm, &sreq[p]);
   }
   // Step 3. Local copies while the messages travel.
   for (const auto& op : cp.localOps())
-    detail::copyShifted(data_[localIndex(op.dst)], data_[localIndex(op.src)], op.dstRegion, op.shift, c0, nc);
+    if (wanted(op))
+      detail::copyShifted(data_[localIndex(op.dst)], data_[localIndex(op.src)], op.dstRegion, op.shift, c0, nc);
   // Step 4. Unpack each message as it arrives.
   for (std::size_t done = 0; done < cp.recvs().size(); ++done) {
     int p = MPI_UNDEFINED;
     MPI_Waitany(static_cast<int>(rreq.size()), rreq.data(), &p, MPI_STATUS_IGNORE);
     const Real* in = rbuf[p].data();
-    for (const auto& op : cp.recvs()[p].ops) in = detail::unpack(data_[localIndex(op.dst)], op.dstRegion, c0, nc, in);
+    for (const auto& op : cp.recvs()[p].ops)
+      if (wanted(op)) in = detail::unpack(data_[localIndex(op.dst)], op.dstRegion, c0, nc, in);
   }
   MPI_Waitall(static_cast<int>(sreq.size()), sreq.data(), MPI_STATUSES_IGNORE);
 }
