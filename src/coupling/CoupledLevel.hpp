@@ -93,8 +93,9 @@ class MaterialPhase {
   virtual const LevelData<D>& U() const = 0;
   virtual int ghost() const = 0;
   virtual const ExtensionSpec& extension() const = 0;
-  /// Exchange and physical-boundary ghosts of U (and of carried fields).
-  virtual void fillGhosts() = 0;
+  /// Exchange and physical-boundary ghosts of U (and of carried fields); with `into`
+  /// (a flag per box of the layout), of the flagged boxes only.
+  virtual void fillGhosts(const std::vector<char>* into = nullptr) = 0;
   /// After extension on box l (the solid: §6.2.4 rescaling).
   virtual void afterExtension(int l, const Box<D>& cells, ConstView cls) = 0;
   /// The material velocity of a cell.
@@ -160,6 +161,9 @@ class MaterialPhase {
     (void)a;
     (void)curlNu;
   }
+  /// Whether constraintPasses does anything (else the step skips the fractions' ghosts
+  /// it would need).
+  virtual bool hasConstraintPasses() const { return false; }
   /// The tracing's reach (1 PLM, 2 PPM) for the first-order mask.
   virtual int reach() const = 0;
   /// Whether the state of cell (i, j, k) of `U` (this phase's components, e.g. U() of
@@ -299,6 +303,9 @@ class CoupledLevel {
   /// box next to one the interface crosses is pure when the interface stays farther than
   /// the margin from it). Collective (an all-reduce of N integers per tile).
   void findPureBoxes();
+  /// The physical-boundary ghosts of `ld` in the boxes with an interface near (those
+  /// cutBoxes_ flags), the only ones that read the interface fields' ghosts.
+  void fillCutBoxesBC(const PhysBC<D>& bc, LevelData<D>& ld) const;
   /// The tiles' edge (cells) of findPureBoxes.
   static constexpr int kPureTile = 4;
   /// Which of VofAdvection::Planes::planes describes phase a: with two phases only phase
@@ -325,6 +332,15 @@ class CoupledLevel {
   long separated_ = 0, interfaces_ = 0;
   int pureMargin_ = 0;
   std::vector<int> pure_;  ///< per local box: the phase that fills it and its surroundings, or −1
+  /// Per box of the layout (every rank the same): 1 where no phase fills it, the boxes
+  /// whose ghosts the step's interface fields, U^ref and the deficits need
+  /// (LevelData::exchangeInto); a pure box reads none of them.
+  std::vector<char> cutBoxes_;
+  /// Per local box: whether the interface fields (the stars, F^B and their flags) are 0
+  /// on the whole box, ghosts included. A pure box's are, once cleared: nothing writes
+  /// them (the exchanges go into the cut boxes only), so they are cleared in a pure box
+  /// only when it was cut before, and the cut boxes' ghosts copied from it read 0.
+  std::vector<char> fieldsClear_;
   CoupledStepTimers timers_;
   /// The step's arrays, kept across steps (allocating and clearing them each step was a
   /// third of a large 2D step): the interface velocity field, the fractions at tⁿ, per
@@ -347,6 +363,11 @@ class CoupledLevel {
   };
   std::vector<BoxScratch> scratch_;
   LevelData<D> vField_, frac0_;
+  /// The interface velocity field's faces (eq. 28), and with N > 2 the phases' own fields
+  /// and their faces (the advance's Step 4b), kept across steps.
+  typename interface::VofAdvection<D>::FaceVelocities faceV_;
+  std::vector<LevelData<D>> phaseField_;
+  std::vector<typename interface::VofAdvection<D>::FaceVelocities> phaseFv_;
   std::vector<LevelData<D>> uref_, deficit_, weights_;
   std::vector<std::vector<BoxApertures>> aps_;
 };

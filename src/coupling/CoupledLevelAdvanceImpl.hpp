@@ -68,25 +68,36 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
     interfaceVelocityField<D>(frac_.validBox(l), mf.view(), hasStar_[l].constView(), vInterface_[l].constView(),
                               spreads_[l].constView(), vm.view(), vField[l].view());
   }
-  vField.exchange();
-  vectorBC_.fill(vField);
-  // A pure box's fractions stay as they are (no cell within its margin differs from a
-  // neighbour): the VOF skips it, and reads neither its face velocities nor, later, its
-  // fractions at tⁿ (only boxes with cut cells do).
+  // Into the cut boxes: a pure box's fractions stay as they are (no cell within its
+  // margin differs from a neighbour): the VOF skips it, and reads neither its face
+  // velocities nor, later, its fractions at tⁿ or its field's ghosts (only boxes with cut
+  // cells do).
+  vField.exchangeInto(cutBoxes_);
+  fillCutBoxesBC(vectorBC_, vField);
   std::vector<char> still(static_cast<std::size_t>(frac_.numLocal()), 0);
   for (int l = 0; l < frac_.numLocal(); ++l) still[l] = pure_[l] >= 0;
-  typename interface::VofAdvection<D>::FaceVelocities fv(static_cast<std::size_t>(frac_.numLocal()));
+  // The face arrays are the level's, kept across steps (averageToFaces writes every face).
+  auto defineFaces = [&](advection::FaceVelocity<D>& f, int l) {
+    if (f.cells() != grow(frac_.validBox(l), 1)) f.define(grow(frac_.validBox(l), 1));
+  };
+  auto& fv = faceV_;
+  fv.resize(static_cast<std::size_t>(frac_.numLocal()));
   for (int l = 0; l < frac_.numLocal(); ++l) {
     if (still[l]) continue;
-    fv[l].define(grow(frac_.validBox(l), 1));
+    defineFaces(fv[l], l);
     advection::averageToFaces<D>(vField[l], 0, fv[l]);
   }
   // Step 4b. N > 2: the fields of the phases that move apart from the cell's one velocity
   // where vacuum meets two materials (solveInterfaces, Step 5): the shared field with
   // their own velocity in those cells, averaged to the faces the same way (eq. 28); a box
   // whose faces they leave unchanged uses the shared faces.
-  std::vector<LevelData<D>> phaseField(static_cast<std::size_t>(N));
-  std::vector<typename interface::VofAdvection<D>::FaceVelocities> phaseFv(static_cast<std::size_t>(N));
+  // (The fields and their faces are the level's, kept across steps: every value read is
+  // written below; ownField says which phases have one this step.)
+  auto& phaseField = phaseField_;
+  auto& phaseFv = phaseFv_;
+  phaseField.resize(static_cast<std::size_t>(N));
+  phaseFv.resize(static_cast<std::size_t>(N));
+  std::vector<char> ownField(static_cast<std::size_t>(N), 0);
   typename interface::VofAdvection<D>::PhaseFaceVelocities phaseU;
   bool anyOwn = false;
   if (N > 2 && options_.phaseVelocities) {
@@ -100,7 +111,8 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       }
       if (mpi::allSumInt(own) == 0) continue;
       LevelData<D>& pf = phaseField[a];
-      pf = LevelData<D>(layout_, 3, 2);
+      if (pf.numLocal() != frac_.numLocal() || pf.nComp() != 3) pf = LevelData<D>(layout_, 3, 2);
+      ownField[a] = 1;
       for (int l = 0; l < frac_.numLocal(); ++l) {
         pf[l].copy(vField[l], vField[l].box(), 0, 0, 3);
         const View P = pf[l].view();
@@ -114,6 +126,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       vectorBC_.fill(pf);
       phaseFv[a].resize(static_cast<std::size_t>(frac_.numLocal()));
       for (int l = 0; l < frac_.numLocal(); ++l) {
+        if (still[l]) continue;  // its faces are not read
         bool differs = false;
         const ConstView P = pf[l].constView(), V = vField[l].constView();
         // (the faces of the valid cells grown by 1 average the cells grown by 2)
@@ -121,7 +134,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
           for (int e = 0; e < 3; ++e) differs = differs || P(i, j, k, e) != V(i, j, k, e);
         });
         if (!differs) continue;
-        phaseFv[a][l].define(grow(frac_.validBox(l), 1));
+        defineFaces(phaseFv[a][l], l);
         advection::averageToFaces<D>(pf[l], 0, phaseFv[a][l]);
         phaseU[a][l] = &phaseFv[a][l];
         anyOwn = true;
@@ -199,7 +212,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       ai.planes1 = N == 2 && a == 1 ? neg1.view() : planes1[l].planes[q].view();
       ai.frac0 = componentView(frac0[l].constView(), a);
       ai.frac1 = componentView(frac_[l].constView(), a);
-      ai.velocity0 = phaseField[a].numLocal() > 0 ? phaseField[a][l].constView() : vField[l].constView();
+      ai.velocity0 = ownField[a] ? phaseField[a][l].constView() : vField[l].constView();
       ai.dt = dt;
       ai.dx = dx;
       ai.domain = layout_.domain().box();
@@ -370,9 +383,10 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
       outflow_[a][c] += o[c];
       exchange_[a][c] += x[c];
     }
-    // Step 7c. Redistribution (eqs. 16–17) with the neighbours' deficits and weights.
-    Uref.exchange();
-    deficit.exchange();
+    // Step 7c. Redistribution (eqs. 16–17) with the neighbours' deficits and weights
+    // (into the cut boxes: a pure box takes its U^ref, no neighbour's).
+    Uref.exchangeInto(cutBoxes_);
+    deficit.exchangeInto(cutBoxes_);
     std::vector<std::vector<Real>> lostByBox;
     // Per-component weights where the phase has them (a fluid's energy by its thermal
     // energy), on the cells and the two ghost layers the gather reads.
@@ -463,7 +477,9 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   }
   // Step 8. The constraint passes of the phases (§6.2.3: a solid's ∇×gᵀ correction in
   // 2D and 3D), on the fractions at tⁿ⁺¹ with fresh ghosts.
-  if (D > 1 && options_.curlDiffusion > 0) {
+  bool anyConstraints = false;
+  for (const auto& p : phases_) anyConstraints = anyConstraints || (p.material && p.material->hasConstraintPasses());
+  if (D > 1 && options_.curlDiffusion > 0 && anyConstraints) {
     frac_.exchange();
     scalarBC_.fill(frac_);
     for (int a = 0; a < N; ++a)

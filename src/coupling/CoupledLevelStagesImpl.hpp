@@ -47,18 +47,13 @@ void CoupledLevel<D>::findPureBoxes() {
   // Step 2. A box is pure in phase a when Λ_a = 1 in every tile that meets the box grown
   // by the margin: along a periodic direction the cells wrap around the domain (their
   // images), along another they stop at the boundary — the ghosts beyond it are images of
-  // cells within the margin, which the tiles inside already cover.
+  // cells within the margin, which the tiles inside already cover. Every box of the
+  // layout (the tiles are the level's): the exchanges into the cut boxes only need the
+  // flags of the other ranks' boxes too.
+  cutBoxes_.assign(static_cast<std::size_t>(layout_.size()), 1);
   pure_.assign(static_cast<std::size_t>(frac_.numLocal()), -1);
-  for (int l = 0; l < frac_.numLocal(); ++l) {
-    const Box<D>& vb = frac_.validBox(l);
-    // The phase of the box's first cell that fills it, if any.
-    int a = -1;
-    const ConstView L = frac_[l].constView();
-    int lo3[3], hi3[3];
-    boxBounds3(vb, lo3, hi3);
-    for (int q = 0; q < N && a < 0; ++q)
-      if (L(lo3[0], lo3[1], lo3[2], q) == 1) a = q;
-    if (a < 0) continue;
+  for (int b = 0; b < layout_.size(); ++b) {
+    const Box<D>& vb = layout_.box(b);
     // The tiles of each direction that the grown box meets.
     std::array<std::vector<long>, D> along;
     for (int d = 0; d < D; ++d) {
@@ -76,18 +71,30 @@ void CoupledLevel<D>::findPureBoxes() {
       for (long t = 0; t < nt[d]; ++t)
         if (met[static_cast<std::size_t>(t)]) along[d].push_back(t);
     }
-    bool ok = true;
-    std::array<std::size_t, D> at{};
-    while (ok) {
-      std::array<long, D> t{};
-      for (int d = 0; d < D; ++d) t[d] = along[d][at[d]];
-      ok = notFull[static_cast<std::size_t>(tileIndex(t) * N + a)] == 0;
-      int d = 0;
-      while (d < D && ++at[d] == along[d].size()) at[d++] = 0;
-      if (d == D) break;
+    // The first phase (at most one can) whose Λ is 1 in every one of those tiles.
+    for (int a = 0; a < N && cutBoxes_[static_cast<std::size_t>(b)]; ++a) {
+      bool ok = true;
+      std::array<std::size_t, D> at{};
+      while (ok) {
+        std::array<long, D> t{};
+        for (int d = 0; d < D; ++d) t[d] = along[d][at[d]];
+        ok = notFull[static_cast<std::size_t>(tileIndex(t) * N + a)] == 0;
+        int d = 0;
+        while (d < D && ++at[d] == along[d].size()) at[d++] = 0;
+        if (d == D) break;
+      }
+      if (ok) {
+        cutBoxes_[static_cast<std::size_t>(b)] = 0;
+        if (const int l = frac_.localIndex(b); l >= 0) pure_[static_cast<std::size_t>(l)] = a;
+      }
     }
-    if (ok) pure_[static_cast<std::size_t>(l)] = a;
   }
+}
+
+template <int D>
+void CoupledLevel<D>::fillCutBoxesBC(const PhysBC<D>& bc, LevelData<D>& ld) const {
+  for (int l = 0; l < ld.numLocal(); ++l)
+    if (pure_[static_cast<std::size_t>(l)] < 0) bc.fill(ld[l], ld.validBox(l), ld.domain());
 }
 
 template <int D>
@@ -110,27 +117,38 @@ void CoupledLevel<D>::extendPhases() {
       m->afterExtension(l, vb, cls_[a][l].constView());
     }
     // The classes and the extended states of the neighbours' cells, and the physical
-    // boundaries (the classes mirror as scalars).
-    cls_[a].exchange();
-    oneBC_.fill(cls_[a]);
-    m->fillGhosts();
+    // boundaries (the classes mirror as scalars), in the cut boxes: a pure box reads no
+    // class beyond its cells grown by 1, and its ghosts' states, which the extension
+    // leaves alone (its phase fills them; no other phase reaches them), are Step 1's.
+    cls_[a].exchangeInto(cutBoxes_);
+    fillCutBoxesBC(oneBC_, cls_[a]);
+    m->fillGhosts(&cutBoxes_);
   }
 }
 
 template <int D>
 void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofAdvection<D>::Planes>& planes, Real dt) {
   const int N = numPhases();
-  vInterface_.setVal(0);
-  normal_.setVal(0);
-  hasStar_.setVal(0);
-  spreads_.setVal(0);
-  for (int a = 0; a < N; ++a)
-    if (phases_[a].material) {
-      fB_[a].setVal(0);
-      hasFB_[a].setVal(0);
-    }
   const bool hasPhaseV = N > 2 && options_.phaseVelocities;
-  if (hasPhaseV) hasPhaseV_.setVal(0);
+  // The fields cleared where this step writes them (the cut boxes) and in the pure boxes
+  // that are not yet clear (fieldsClear_).
+  fieldsClear_.resize(static_cast<std::size_t>(frac_.numLocal()), 1);  // (constructed 0)
+  for (int l = 0; l < frac_.numLocal(); ++l) {
+    char& clear = fieldsClear_[static_cast<std::size_t>(l)];
+    const bool cut = pure_[l] < 0;
+    if (clear && !cut) continue;
+    vInterface_[l].setVal(0);
+    normal_[l].setVal(0);
+    hasStar_[l].setVal(0);
+    spreads_[l].setVal(0);
+    for (int a = 0; a < N; ++a)
+      if (phases_[a].material) {
+        fB_[a][l].setVal(0);
+        hasFB_[a][l].setVal(0);
+      }
+    if (hasPhaseV) hasPhaseV_[l].setVal(0);
+    clear = !cut;
+  }
   long count = 0, sep = 0;
   // Full and empty as eq. (27) counts them (within ε of 1 and 0), so that fractions a
   // rounding away from 0 or 1 (an initial plane on a face) still see the face.
@@ -291,14 +309,15 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   });
   interfaces_ = mpi::allSumInt(count);
   separated_ = mpi::allSumInt(sep);
-  vInterface_.exchange();
-  vectorBC_.fill(vInterface_);
-  normal_.exchange();
-  vectorBC_.fill(normal_);
-  hasStar_.exchange();
-  oneBC_.fill(hasStar_);
-  spreads_.exchange();
-  oneBC_.fill(spreads_);
+  // Into the cut boxes only: the pure boxes read none of these (and stay clear).
+  vInterface_.exchangeInto(cutBoxes_);
+  fillCutBoxesBC(vectorBC_, vInterface_);
+  normal_.exchangeInto(cutBoxes_);
+  fillCutBoxesBC(vectorBC_, normal_);
+  hasStar_.exchangeInto(cutBoxes_);
+  fillCutBoxesBC(oneBC_, hasStar_);
+  spreads_.exchangeInto(cutBoxes_);
+  fillCutBoxesBC(oneBC_, spreads_);
   // (F^B and its flags get their ghosts in closeApertures, after the cells it adds.)
 }
 
@@ -379,10 +398,11 @@ void CoupledLevel<D>::closeApertures(const Apertures& aps, const Planes& planes0
   // Neighbours' F^B for the estimate of §6.2.2; none beyond the physical boundaries
   // (hasFB stays 0 in those ghosts: an F^B there would be a mirror image's, and F^B's
   // ghosts are not filled by the boundary conditions).
+  // (Into the cut boxes only: a pure box has no A^B, and stays clear.)
   for (int a = 0; a < N; ++a)
     if (phases_[a].material) {
-      fB_[a].exchange();
-      hasFB_[a].exchange();
+      fB_[a].exchangeInto(cutBoxes_);
+      hasFB_[a].exchangeInto(cutBoxes_);
     }
 }
 

@@ -54,13 +54,19 @@ class PhysicsPhase final : public MaterialPhase<D> {
   const ExtensionSpec& extension() const override { return spec_; }
   int reach() const override { return 2; }
 
-  void fillGhosts() override {
-    U_.exchange();
-    bc_.fill(U_);
-    if (carried_) {
-      carried_->exchange();
-      carriedBC_.fill(*carried_);
-    }
+  void fillGhosts(const std::vector<char>* into = nullptr) override {
+    auto fill = [&](LevelData<D>& ld, const PhysBC<D>& bc) {
+      if (!into) {
+        ld.exchange();
+        bc.fill(ld);
+        return;
+      }
+      ld.exchangeInto(*into);
+      for (int l = 0; l < ld.numLocal(); ++l)
+        if ((*into)[static_cast<std::size_t>(ld.globalIndex(l))]) bc.fill(ld[l], ld.validBox(l), ld.domain());
+    };
+    fill(U_, bc_);
+    if (carried_) fill(*carried_, carriedBC_);
   }
 
   void afterExtension(int l, const Box<D>& cells, ConstView cls) override {
@@ -203,6 +209,8 @@ class PhysicsPhase final : public MaterialPhase<D> {
       (void)curlNu;
     }
   }
+
+  bool hasConstraintPasses() const override { return kSolid && D > 1; }
 
   Real maxRate(int l, const Box<D>& cells) const override {
     return phys_->template maxRate<D>(cells, U_[l].view(), U_.domain().dx());
