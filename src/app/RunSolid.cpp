@@ -18,6 +18,7 @@ solid::SolidOptions solidOptions(const io::Deck& deck) {
   o.traceSource = deck.getBool("solid.trace_source");
   o.plasticShockMinmod = deck.getString("solid.plastic_shock_limiter") == "minmod";
   o.returnCorrectedStates = deck.getBool("solid.return_corrected_states");
+  o.tractionIncrement = deck.getBool("solid.traction_increment");
   return o;
 }
 

@@ -47,6 +47,11 @@ void registerCoupledKeys(io::Schema& s) {
                           "state beyond the yield surface is returned to it before its stress is taken (docs/method.md, "
                           "\"Transverse corrections\")")
             .byDefault(false));
+  c.add(KeySpec::boolean("solid_traction_increment",
+                          "the solid phases' solid.traction_increment: in 2D and 3D a transversely corrected face state "
+                          "keeps its traced traction plus the model's change of it over the transverse increment "
+                          "(docs/method.md, \"Transverse corrections\")")
+            .byDefault(true));
   c.add(KeySpec::boolean("phase_velocities",
                           "three or more phases: where vacuum meets two materials in a cell, each material whose "
                           "interface problem there is not with the vacuum moves its fraction with the velocity of its "

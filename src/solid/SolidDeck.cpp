@@ -85,9 +85,16 @@ void registerSolidKeys(io::Schema& s) {
             .byDefault(true));
   f.add(KeySpec::boolean("return_corrected_states",
                           "2D and 3D: a transversely corrected face state beyond the yield surface is returned to it "
-                          "before its stress is taken; stabilizes long runs of plastically flowing metal, at some "
-                          "accuracy of oblique plastic waves (docs/method.md, \"Transverse corrections\")")
+                          "before its stress is taken (with traction_increment false it stabilizes some long runs of "
+                          "plastically flowing metal, at some accuracy of oblique plastic waves; docs/method.md, "
+                          "\"Transverse corrections\")")
             .byDefault(false));
+  f.add(KeySpec::boolean("traction_increment",
+                          "2D and 3D: a transversely corrected face state keeps its traced traction plus the model's "
+                          "change of it over the transverse increment, sigma(U + dU) - sigma(U), instead of "
+                          "sigma(U + dU); false grows a grid-scale mode in long runs of plastically flowing metal "
+                          "(docs/method.md, \"Transverse corrections\")")
+            .byDefault(true));
   f.add(KeySpec::string("plastic_shock_limiter",
                          "plm: the acoustic waves' slope limiter in cells that flowed plastically in the last step "
                          "and are compressed (a plastic shock): minmod, or mc as elsewhere (mc holds the elastic "

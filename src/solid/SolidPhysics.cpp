@@ -113,14 +113,34 @@ std::vector<Parity> SolidPhysics::carriedParities() {
 void SolidPhysics::correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& /*a*/,
                               const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
   const materials::ElasticPlasticSolid& m = *model_;
+  // The stress the face can carry from a state: the model's (eq. 101), of the state
+  // returned to the yield surface first with SolidOptions::returnCorrectedStates when it
+  // lies beyond it (eqs. 118–120, det Fᵖ rescaled to 1 first as the sources do, §6.2.3):
+  // its Fᵖ, κ and stress are those the material can hold. Left outside, its stress is
+  // the elastic tangent's extrapolation over the transverse half step (docs/method.md).
+  const auto faceStress = [&](materials::SolidState& s) {
+    Mat3 sig = m.stress(s);
+    if (!opt_.returnCorrectedStates) return sig;
+    const Mat3 dev = sig - sig.trace() / 3 * Mat3::Identity();
+    if (std::sqrt(1.5 * dev.squaredNorm()) > m.flowStress(s.kappa)) {  // eq. (118) > 0
+      s.Fp /= std::cbrt(s.Fp.determinant());
+      s = m.plasticReturn(s).state;
+      sig = m.stress(s);
+    }
+    return sig;
+  };
   for (int i = 0; i < n; ++i) {
     Real qi[kNumPrim], U[kNumCons];
     for (int c = 0; c < kNumPrim; ++c) qi[c] = q[c][i];
     // Step 1. U of the traced state plus the transverse increments (eqs. 56, 58).
     primToCons(qi, U);
-    for (int c = 0; c < kNumCons; ++c) U[c] += dU[c][i];
-    // Step 2. Back to primitives, the stress recomputed from the model; the traced state
-    // is kept where the corrected one is not admissible (ρ, det g, det Fᵖ, 𝓔 finite).
+    Real U0[kNumCons];
+    for (int c = 0; c < kNumCons; ++c) {
+      U0[c] = U[c];
+      U[c] += dU[c][i];
+    }
+    // Step 2. Back to primitives; the traced state is kept where the corrected one is
+    // not admissible (ρ, det g, det Fᵖ, 𝓔 finite, or a state the model refuses).
     bool ok;
     materials::SolidState s = detail::stateFromConserved(U, 1, ok);
     Real out[kNumPrim];
@@ -128,24 +148,20 @@ void SolidPhysics::correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, co
       ok = std::isfinite(s.e) && s.g.determinant() > 0 && s.Fp.determinant() > 0;
       if (ok) {
         try {
-          // Step 3 (SolidOptions::returnCorrectedStates). A corrected state beyond the
-          // yield surface is returned to it (eqs. 118–120, as the sources return the
-          // updated state): its Fᵖ, κ and stress are those the material can hold. Left
-          // outside, its stress is the elastic tangent's extrapolation over the transverse
-          // half step, which no plastic state has (docs/method.md). A state inside the
-          // surface is untouched.
-          Mat3 sig = m.stress(s);
-          const auto beyondYield = [&] {  // eq. (118) > 0 from the stress in hand
-            const Mat3 dev = sig - sig.trace() / 3 * Mat3::Identity();
-            return std::sqrt(1.5 * dev.squaredNorm()) > m.flowStress(s.kappa);
-          };
-          if (opt_.returnCorrectedStates && beyondYield()) {
-            s.Fp /= std::cbrt(s.Fp.determinant());  // det Fᵖ = 1 first, as the sources do (§6.2.3)
-            s = m.plasticReturn(s).state;
-            sig = m.stress(s);
+          Vec3 t = faceStress(s).col(d);
+          // Step 3 (SolidOptions::tractionIncrement). The traction: the traced σe_d
+          // (eqs. 86, 133) plus the change of the model's over the increment, the same
+          // stress (returned or not) at the traced state's U subtracted; the traced g, Fᵖ,
+          // 𝓔 are not at the traced traction (zero waves of eq. 138 limited one by one).
+          if (opt_.tractionIncrement) {
+            materials::SolidState s0 = detail::stateFromConserved(U0, 1, ok);
+            ok = ok && std::isfinite(s0.e) && s0.g.determinant() > 0 && s0.Fp.determinant() > 0;
+            if (ok) t = loadVec3(qi + QSIG) + t - faceStress(s0).col(d);
           }
-          storePrimitive(s, sig.col(d), out);
-          ok = detail::admissiblePrimitive(out);
+          if (ok) {
+            storePrimitive(s, t, out);
+            ok = detail::admissiblePrimitive(out);
+          }
         } catch (const RunError&) {
           ok = false;  // the model refuses the state (e.g. an energy below the cold curve)
         }

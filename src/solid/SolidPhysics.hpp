@@ -73,13 +73,30 @@ struct SolidOptions {
   bool plasticShockMinmod = true;
   /// Multi-D: a transversely corrected face state beyond the yield surface (eq. 118 > 0)
   /// is returned to it (eqs. 118–120) before its stress is taken, so that the faces carry
-  /// tractions a plastic state can hold. Off (the paper's method, and the 1D step's traced
-  /// states, which are not returned either), in long multi-D runs of plastically flowing
-  /// metal a grid-scale mode of g, v and σ can grow from the faces' elastic trial
-  /// tractions (a closed box of copper failed at step 548); on, such runs are stable, but
-  /// oblique plastic waves are less accurate (Table III at 30°: L1(u_n) +45 %).
-  /// docs/method.md, "Transverse corrections".
+  /// tractions a plastic state can hold (with tractionIncrement, the traced state's stress
+  /// that is subtracted is returned likewise). Off: the paper's method, and the 1D step's
+  /// traced states, which are not returned either. With the traction recomputed from the
+  /// model (tractionIncrement false) it kept long multi-D runs of flowing metal alive (a
+  /// closed box of copper: step 548 → 10⁴ steps) but not a shear band (976), at a cost on
+  /// oblique plastic waves (Table III at 30°: L1(u_n) +45 %); with the increment it is not
+  /// needed. docs/method.md, "Transverse corrections".
   bool returnCorrectedStates = false;
+  /// Multi-D: the traction σe_d of a transversely corrected face state is the traced one
+  /// (eq. 133's primitive, characteristically extrapolated by eq. 86) plus the change of
+  /// the model's traction over the transverse increment (eqs. 56, 58),
+  /// σe_d + [σ(U + ΔU) − σ(U)]e_d with U the conserved vector of the traced state, rather
+  /// than σ(U + ΔU)e_d. The traced g, Fᵖ and 𝓔 are extrapolated wave by wave, each zero wave
+  /// (eq. 138) at fixed σe_d only to first order and limited on its own, so σ(U) is not the
+  /// traced traction: where the copper flows plastically g and Fᵖ vary from cell to cell by
+  /// the plastic strain while the elastic strain σ/G varies 10³ times less, and σ(U) misses
+  /// the traced traction by a fraction of σ_Y (mean 0.02 σ_Y, 1 % of the faces beyond 0.5 σ_Y
+  /// in the first 30 steps of verification/solid-hard/shear-band-2d.toml; 0 with first
+  /// order, where the traced state is the cell's). Fed to the final Riemann problems, that
+  /// error grows into a grid-scale mode of ρ, g, v and σ in long runs of flowing metal.
+  /// With the increment a vanishing correction gives the traced (1D) face, and the
+  /// reconstruction's own error cancels in the difference. false: σ(U + ΔU)e_d (the shear
+  /// band then fails at step 136; docs/method.md, "Transverse corrections").
+  bool tractionIncrement = true;
 };
 
 /// Aux layout (see the file comment).
@@ -138,10 +155,11 @@ class SolidPhysics {
   template <int D>
   Real maxRate(const Box<D>& cells, ConstView U, const std::array<Real, D>& dx) const;
 
-  /// The transverse correction of n traced states (eqs. 56, 58): q → U, U + dU → q with
-  /// the stress recomputed from the model (with SolidOptions::returnCorrectedStates a
-  /// state beyond the yield surface first returned to it, eqs. 118–120); an inadmissible
-  /// corrected state keeps the traced one.
+  /// The transverse correction of n traced states (eqs. 56, 58): q → U, U + dU → q, the
+  /// traction the traced one plus the model's change over dU (SolidOptions::
+  /// tractionIncrement; else recomputed from the model), with SolidOptions::
+  /// returnCorrectedStates a state beyond the yield surface first returned to it (eqs.
+  /// 118–120); an inadmissible corrected state keeps the traced one.
   void correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsIn<kNumAux>& a,
                   const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const;
   /// The fluxes of eq. (93) through n faces normal to d: the stick solution of the two

@@ -262,7 +262,7 @@ namespace {
 
 /// The bar of runBar on n cells along direction a of a periodic 3D grid two cells wide
 /// in the others, the velocity along e_a: the normal velocity of each cell along a.
-std::vector<Real> runBar3(int n, int a, Real u, Real t) {
+std::vector<Real> runBar3(int n, int a, Real u, Real t, SolidOptions opt = {}) {
   IntVect<3> hi = IntVect<3>::uniform(1);
   hi[a] = n - 1;
   std::array<Real, 3> dx;
@@ -273,7 +273,7 @@ std::vector<Real> runBar3(int n, int a, Real u, Real t) {
   for (auto& s : k) s = {BCKind::Periodic, BCKind::Periodic};
   const PhysBC<3> bc(k, SolidPhysics::parities());
   const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
-  const SolidPhysics phys(model, SolidOptions{});
+  const SolidPhysics phys(model, opt);
   hydro::LevelIntegrator<3, SolidPhysics> integ(phys, bc);
   LevelData<3> U(layout, kNumCons, SolidPhysics::kGhost);
   Vec3 e = Vec3::Zero();
@@ -308,30 +308,40 @@ std::vector<Real> runBar3(int n, int a, Real u, Real t) {
 
 }  // namespace
 
-TEST_CASE("solid 3D: the bar along x, y or z gives one profile, and the 1D one to second order", "[solid]") {
+TEST_CASE("solid 3D: the bar along x, y or z gives one profile, and the 1D one to round-off", "[solid]") {
   // The three directions exercise each direction's tracing, eigenvectors (column a of g,
   // σ e_a), parities and fluxes; without transverse variation they must agree to
-  // round-off (1e-12 of u over the run). Against 1D they differ by more: the 3D final
-  // states pass through the transverse correction, which recomputes the traction from
-  // the model (SolidPhysics::correctRow), where the 1D step keeps the characteristically
-  // traced one; the two differ at second order in the jump across a cell, (u/c)² ≈ 1e-4
-  // of the stress scale at a shock. Bound 1e-2 u; the measured difference is reported.
+  // round-off (1e-12 of u over the run). Against 1D: the 3D final states pass through
+  // the transverse correction (SolidPhysics::correctRow), whose increment vanishes here,
+  // so with the traction the traced one plus the model's change over the increment
+  // (SolidOptions::tractionIncrement) the 3D faces are the 1D ones, to the round-off of
+  // q → U → q. With the traction recomputed from the model (the option off) they differ
+  // at second order in the jump across a cell, (u/c)² ≈ 1e-4 of the stress scale at a
+  // shock: the traced g, Fᵖ, 𝓔 are not at the traced traction. The measured differences
+  // are reported.
   const int n = 40;
   const Real u = 0.05, t = 0.05;
   const std::vector<Real> v1 = runBar(n, u, t, SolidReconstruction::PLM).v;
   std::vector<Real> vx;
+  const auto maxDiff = [&](const std::vector<Real>& p, const std::vector<Real>& q) {
+    Real d = 0;
+    for (int i = 0; i < n; ++i) d = std::max(d, std::fabs(p[i] - q[i]));
+    return d;
+  };
   for (int a = 0; a < 3; ++a) {
     const std::vector<Real> v3 = runBar3(n, a, u, t);
     if (a == 0) vx = v3;
-    Real d1 = 0, dx = 0;
-    for (int i = 0; i < n; ++i) {
-      d1 = std::max(d1, std::fabs(v3[i] - v1[i]));
-      dx = std::max(dx, std::fabs(v3[i] - vx[i]));
-    }
+    const Real d1 = maxDiff(v3, v1), dx = maxDiff(v3, vx);
     INFO("direction " << a << ": max |v - v_x| = " << dx << ", max |v - v_1D| = " << d1);
     CHECK(dx <= 1e-12 * u);
-    CHECK(d1 <= 1e-2 * u);
+    CHECK(d1 <= 1e-12 * u);
   }
+  SolidOptions model;
+  model.tractionIncrement = false;
+  const Real d1 = maxDiff(runBar3(n, 0, u, t, model), v1);
+  INFO("traction from the model: max |v - v_1D| = " << d1);
+  CHECK(d1 > 1e-5 * u);
+  CHECK(d1 <= 1e-2 * u);
 }
 
 namespace {
