@@ -611,6 +611,9 @@ TEST_CASE("solid: with returnCorrectedStates a corrected state beyond the yield 
   // (the return keeps them) and the traction of its own returned state. A correction that
   // stays inside the surface keeps Fᵖ = I exactly and the model's stress of the corrected
   // state. Without the option (the default) the corrected state keeps its trial stress.
+  // The traced traction here is the model's at the traced state, so the traction of
+  // SolidOptions::tractionIncrement, σe_d + [σ(U + ΔU) − σ(U)]e_d, is the corrected
+  // state's to round-off.
   const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
   SolidOptions opt;
   opt.returnCorrectedStates = true;
@@ -665,7 +668,8 @@ TEST_CASE("solid: with returnCorrectedStates a corrected state beyond the yield 
     const materials::SolidState st = stateFromPrimitive(trial);
     CHECK(st.Fp == Mat3::Identity());
     CHECK(model->yieldFunction(st) > 0);
-    CHECK(loadVec3(trial + QSIG) == model->stress(st).col(0));
+    const Vec3 tt = model->stress(st).col(0);
+    CHECK((loadVec3(trial + QSIG) - tt).norm() <= 1e-14 * tt.norm());
   }
   {
     const materials::SolidState s1 = sheared(2e-4);
@@ -676,6 +680,6 @@ TEST_CASE("solid: with returnCorrectedStates a corrected state beyond the yield 
     CHECK(so.Fp == Mat3::Identity());
     CHECK(so.kappa == 0);
     const Vec3 t = loadVec3(out + QSIG), ts = model->stress(so).col(0);
-    CHECK(t == ts);
+    CHECK((t - ts).norm() <= 1e-14 * ts.norm());
   }
 }
