@@ -120,12 +120,22 @@ foreach(case impact-5 release-strong)
 endforeach()
 
 # The 2D hard case of the solid: copper in a closed square, a diagonal impact, 1000 of its
-# 10^4 steps, with the deck's solid.return_corrected_states (without it the run fails at
-# step 548), every state admissible (checked by the run).
+# 10^4 steps (with solid.traction_increment = false and without
+# solid.return_corrected_states the run fails at step 548), every state admissible
+# (checked by the run).
 add_test(NAME solid_hard_closed_box_diagonal_2d
   COMMAND $<TARGET_FILE:cesf> run ${CMAKE_SOURCE_DIR}/verification/solid-hard/closed-box-diagonal-2d.toml
           --set run.max_steps=1000 --set output.plot_interval=1000 --out ${CMAKE_BINARY_DIR}/test-solid-hard/closed-box -q)
 set_tests_properties(solid_hard_closed_box_diagonal_2d PROPERTIES TIMEOUT 300)
+# The 2D shear band: copper in a closed square, its left half moving down, 1500 of its
+# 10^4 steps, every state admissible (checked by the run). With the corrected face states'
+# traction recomputed from the model (solid.traction_increment = false) a grid-scale mode
+# grows along the band and the run fails at step 136 (976 with the corrected states
+# returned to the yield surface).
+add_test(NAME solid_hard_shear_band_2d
+  COMMAND $<TARGET_FILE:cesf> run ${CMAKE_SOURCE_DIR}/verification/solid-hard/shear-band-2d.toml
+          --set run.max_steps=1500 --set output.plot_interval=1500 --out ${CMAKE_BINARY_DIR}/test-solid-hard/shear-band -q)
+set_tests_properties(solid_hard_shear_band_2d PROPERTIES TIMEOUT 300)
 
 # An output folder that cannot be made is bad input (exit 2) on one rank and on two,
 # where no rank may wait for the one that failed (the timeout turns a hang into a failure).
@@ -205,7 +215,8 @@ set_tests_properties(coupled_copper_ring_orientation PROPERTIES TIMEOUT 300)
 # the copper and the gas sliding over it stayed trapped and the copper was compressed
 # until step 414 failed; with the phases' own velocities there (coupled.phase_velocities)
 # it runs 1417 steps, 2329 with the solid's corrected states returned to the yield surface
-# (the deck's coupled.solid_return_corrected_states; verification/three-phase/README.md).
+# (the deck's coupled.solid_return_corrected_states), 1965 with the corrected traction as
+# an increment (coupled.solid_traction_increment; verification/three-phase/README.md).
 add_test(NAME coupled_triple_junction_1000_steps
   COMMAND $<TARGET_FILE:cesf> run ${CMAKE_SOURCE_DIR}/verification/three-phase/triple-junction.toml
           --set run.max_steps=1000 --set output.plot_interval=1000 --out ${CMAKE_BINARY_DIR}/test-triple-junction-1000 -q)
