@@ -303,9 +303,6 @@ class CoupledLevel {
   /// box next to one the interface crosses is pure when the interface stays farther than
   /// the margin from it). Collective (an all-reduce of N integers per tile).
   void findPureBoxes();
-  /// The physical-boundary ghosts of `ld` in the boxes with an interface near (those
-  /// cutBoxes_ flags), the only ones that read the interface fields' ghosts.
-  void fillCutBoxesBC(const PhysBC<D>& bc, LevelData<D>& ld) const;
   /// The tiles' edge (cells) of findPureBoxes.
   static constexpr int kPureTile = 4;
   /// Which of VofAdvection::Planes::planes describes phase a: with two phases only phase

@@ -73,7 +73,7 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
   // velocities nor, later, its fractions at tⁿ or its field's ghosts (only boxes with cut
   // cells do).
   vField.exchangeInto(cutBoxes_);
-  fillCutBoxesBC(vectorBC_, vField);
+  vectorBC_.fillInto(vField, cutBoxes_);
   std::vector<char> still(static_cast<std::size_t>(frac_.numLocal()), 0);
   for (int l = 0; l < frac_.numLocal(); ++l) still[l] = pure_[l] >= 0;
   // The face arrays are the level's, kept across steps (averageToFaces writes every face).

@@ -92,12 +92,6 @@ void CoupledLevel<D>::findPureBoxes() {
 }
 
 template <int D>
-void CoupledLevel<D>::fillCutBoxesBC(const PhysBC<D>& bc, LevelData<D>& ld) const {
-  for (int l = 0; l < ld.numLocal(); ++l)
-    if (pure_[static_cast<std::size_t>(l)] < 0) bc.fill(ld[l], ld.validBox(l), ld.domain());
-}
-
-template <int D>
 void CoupledLevel<D>::extendPhases() {
   for (int a = 0; a < numPhases(); ++a) {
     MaterialPhase<D>* m = phases_[a].material.get();
@@ -121,7 +115,7 @@ void CoupledLevel<D>::extendPhases() {
     // class beyond its cells grown by 1, and its ghosts' states, which the extension
     // leaves alone (its phase fills them; no other phase reaches them), are Step 1's.
     cls_[a].exchangeInto(cutBoxes_);
-    fillCutBoxesBC(oneBC_, cls_[a]);
+    oneBC_.fillInto(cls_[a], cutBoxes_);
     m->fillGhosts(&cutBoxes_);
   }
 }
@@ -311,13 +305,13 @@ void CoupledLevel<D>::solveInterfaces(const std::vector<typename interface::VofA
   separated_ = mpi::allSumInt(sep);
   // Into the cut boxes only: the pure boxes read none of these (and stay clear).
   vInterface_.exchangeInto(cutBoxes_);
-  fillCutBoxesBC(vectorBC_, vInterface_);
+  vectorBC_.fillInto(vInterface_, cutBoxes_);
   normal_.exchangeInto(cutBoxes_);
-  fillCutBoxesBC(vectorBC_, normal_);
+  vectorBC_.fillInto(normal_, cutBoxes_);
   hasStar_.exchangeInto(cutBoxes_);
-  fillCutBoxesBC(oneBC_, hasStar_);
+  oneBC_.fillInto(hasStar_, cutBoxes_);
   spreads_.exchangeInto(cutBoxes_);
-  fillCutBoxesBC(oneBC_, spreads_);
+  oneBC_.fillInto(spreads_, cutBoxes_);
   // (F^B and its flags get their ghosts in closeApertures, after the cells it adds.)
 }
 

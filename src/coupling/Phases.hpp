@@ -62,8 +62,7 @@ class PhysicsPhase final : public MaterialPhase<D> {
         return;
       }
       ld.exchangeInto(*into);
-      for (int l = 0; l < ld.numLocal(); ++l)
-        if ((*into)[static_cast<std::size_t>(ld.globalIndex(l))]) bc.fill(ld[l], ld.validBox(l), ld.domain());
+      bc.fillInto(ld, *into);
     };
     fill(U_, bc_);
     if (carried_) fill(*carried_, carriedBC_);

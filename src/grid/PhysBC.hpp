@@ -67,6 +67,9 @@ class PhysBC {
   /// (and no others), including those of boxes that do not touch the face but whose
   /// ghost region reaches past it. The domain's periodicity must match the kinds.
   void fill(LevelData<D>& ld) const;
+  /// The same for the local boxes b with into[b] != 0 only (flags by global box index,
+  /// as LevelData::exchangeInto takes them).
+  void fillInto(LevelData<D>& ld, const std::vector<char>& into) const;
   /// The same for one FArray whose valid box is `valid` (exposed for tests).
   void fill(FArray<D>& f, const Box<D>& valid, const ProblemDomain<D>& dom) const;
 

@@ -57,4 +57,10 @@ void PhysBC<D>::fill(LevelData<D>& ld) const {
   for (int l = 0; l < ld.numLocal(); ++l) fill(ld[l], ld.validBox(l), ld.domain());
 }
 
+template <int D>
+void PhysBC<D>::fillInto(LevelData<D>& ld, const std::vector<char>& into) const {
+  for (int l = 0; l < ld.numLocal(); ++l)
+    if (into[static_cast<std::size_t>(ld.globalIndex(l))]) fill(ld[l], ld.validBox(l), ld.domain());
+}
+
 }  // namespace cesf

@@ -141,30 +141,32 @@ void SolidPhysics::correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, co
     }
     // Step 2. Back to primitives; the traced state is kept where the corrected one is
     // not admissible (ρ, det g, det Fᵖ, 𝓔 finite, or a state the model refuses).
+    // The state of conserved U, with `ok` false unless it is one the model can take.
+    const auto stateOf = [](const Real* Uc, bool& ok) {
+      materials::SolidState st = detail::stateFromConserved(Uc, 1, ok);
+      ok = ok && std::isfinite(st.e) && st.g.determinant() > 0 && st.Fp.determinant() > 0;
+      return st;
+    };
     bool ok;
-    materials::SolidState s = detail::stateFromConserved(U, 1, ok);
+    materials::SolidState s = stateOf(U, ok);
     Real out[kNumPrim];
     if (ok) {
-      ok = std::isfinite(s.e) && s.g.determinant() > 0 && s.Fp.determinant() > 0;
-      if (ok) {
-        try {
-          Vec3 t = faceStress(s).col(d);
-          // Step 3 (SolidOptions::tractionIncrement). The traction: the traced σe_d
-          // (eqs. 86, 133) plus the change of the model's over the increment, the same
-          // stress (returned or not) at the traced state's U subtracted; the traced g, Fᵖ,
-          // 𝓔 are not at the traced traction (zero waves of eq. 138 limited one by one).
-          if (opt_.tractionIncrement) {
-            materials::SolidState s0 = detail::stateFromConserved(U0, 1, ok);
-            ok = ok && std::isfinite(s0.e) && s0.g.determinant() > 0 && s0.Fp.determinant() > 0;
-            if (ok) t = loadVec3(qi + QSIG) + t - faceStress(s0).col(d);
-          }
-          if (ok) {
-            storePrimitive(s, t, out);
-            ok = detail::admissiblePrimitive(out);
-          }
-        } catch (const RunError&) {
-          ok = false;  // the model refuses the state (e.g. an energy below the cold curve)
+      try {
+        Vec3 t = faceStress(s).col(d);
+        // Step 3 (SolidOptions::tractionIncrement). The traction: the traced σe_d
+        // (eqs. 86, 133) plus the change of the model's over the increment, the same
+        // stress (returned or not) at the traced state's U subtracted; the traced g, Fᵖ,
+        // 𝓔 are not at the traced traction (zero waves of eq. 138 limited one by one).
+        if (opt_.tractionIncrement) {
+          materials::SolidState s0 = stateOf(U0, ok);
+          if (ok) t = loadVec3(qi + QSIG) + t - faceStress(s0).col(d);
         }
+        if (ok) {
+          storePrimitive(s, t, out);
+          ok = detail::admissiblePrimitive(out);
+        }
+      } catch (const RunError&) {
+        ok = false;  // the model refuses the state (e.g. an energy below the cold curve)
       }
     }
     for (int c = 0; c < kNumPrim; ++c) qOut[c][i] = ok ? out[c] : qi[c];
