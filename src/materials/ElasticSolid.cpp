@@ -23,7 +23,7 @@ void checkDensity(Real rho) {
 
 /// 𝓔_t = 𝓔 − 𝓔_h − 𝓔_s − 𝓔_w of state s (eq. 121), from its elastic response ev.
 Real thermalPart(const SolidParams& p, const kernels::ElasticEval<Real>& ev, const SolidState& s) {
-  return s.e - ev.Eh - ev.Es - kernels::workHardeningEnergy(p, s.kappa);  // eq. (121)
+  return kernels::thermalPart(p, ev, s.e, s.kappa);  // eq. (121)
 }
 }  // namespace
 
@@ -52,7 +52,9 @@ Vec3 invariants(const Mat3& C) {
 ElasticPlasticSolid::ElasticPlasticSolid(const SolidParams& p) : p_(p) { p_.validate(); }
 
 // eqs. (98), (100): 𝓕 = g⁻¹ = Fᵉ Fᵖ  ⇒  Fᵉ = (Fᵖ g)⁻¹.
-Mat3 ElasticPlasticSolid::elasticDeformation(const Mat3& g, const Mat3& Fp) { return (Fp * g).inverse(); }
+Mat3 ElasticPlasticSolid::elasticDeformation(const Mat3& g, const Mat3& Fp) {
+  return kernels::elasticDeformation(g, Fp);
+}
 
 // eq. (100)
 Mat3 ElasticPlasticSolid::elasticGreen(const Mat3& g, const Mat3& Fp) {
@@ -114,7 +116,7 @@ Real ElasticPlasticSolid::shearEnergy(Real I1, Real I2, Real I3) const {
 }
 
 // eq. (116)
-Real ElasticPlasticSolid::workHardeningEnergy(Real kappa) const { return kernels::workHardeningEnergy(p_, kappa); }
+Real ElasticPlasticSolid::workHardeningEnergy(Real kappa) const { return kernels::workHardeningEnergy<Real>(p_, kappa); }
 
 // eq. (117)
 Real ElasticPlasticSolid::hardeningModulus(Real rho, Real kappa) const {
@@ -131,7 +133,7 @@ Real ElasticPlasticSolid::energy(const Mat3& g, const Mat3& Fp, Real kappa, Real
                                   kappa, dS));
   const kernels::ElasticEval<Real> ev = kernels::evaluateElastic(p_, Fe);
   const Real Et = p_.CV * p_.T0 * std::expm1(dS / p_.CV) * kernels::thermalFactor(p_, ev.gamma);  // eq. (111)
-  return ev.Eh + Et + ev.Es + kernels::workHardeningEnergy(p_, kappa);
+  return ev.Eh + Et + ev.Es + kernels::workHardeningEnergy<Real>(p_, kappa);
 }
 
 // eq. (121)
@@ -176,22 +178,23 @@ Real ElasticPlasticSolid::temperature(const SolidState& s) const {
   return Et / p_.CV + p_.T0 * kernels::thermalFactor(p_, ev.gamma);  // eq. (122)
 }
 
-namespace {
-/// Eq. (101) in closed form from the elastic response ev and the thermal energy Et (eq. 121).
-Mat3 stressFrom(const kernels::ElasticEval<Real>& ev, Real Et) {
-  Mat3 sigma = ev.sigmaS;
-  sigma.diagonal().array() -= ev.Ph + ev.rho * ev.gamma * Et;  // hydrostatic + Mie–Grüneisen thermal pressure
-  return sigma;
-}
-}  // namespace
-
 // eq. (101) in closed form (see the header and docs/materials.md for the derivation).
 Mat3 ElasticPlasticSolid::stress(const SolidState& s) const {
   checkSolidState(s, kModel);
   const Mat3 Fe = elasticDeformation(s.g, s.Fp);
   const kernels::ElasticEval<Real> ev = kernels::evaluateElastic(p_, Fe);
   const Real Et = thermalPart(p_, ev, s);  // eq. (121)
-  return stressFrom(ev, Et);
+  return kernels::stressFrom(ev, Et);
+}
+
+// stress() lane by lane: checkSolidState's conditions as a mask, then the same kernels.
+Mat3Lanes ElasticPlasticSolid::stress(const SolidStateLanes& s, LaneMask& valid) const {
+  LaneMask finite = stdx::isfinite(s.rho) && stdx::isfinite(s.e) && stdx::isfinite(s.kappa);
+  for (int c = 0; c < 3; ++c) finite = finite && stdx::isfinite(s.v(c));
+  for (int c = 0; c < 9; ++c) finite = finite && stdx::isfinite(s.g.data()[c]) && stdx::isfinite(s.Fp.data()[c]);
+  valid = finite && s.rho > 0.0 && s.g.determinant() > 0.0 && s.Fp.determinant() > 0.0;
+  const kernels::ElasticEval<RealLanes> ev = kernels::evaluateElastic(p_, kernels::elasticDeformation(s.g, s.Fp));
+  return kernels::stressFrom(ev, kernels::thermalPart(p_, ev, s.e, s.kappa));  // eqs. (101), (121)
 }
 
 // stress() and entropyAmplitude() of s at once: Fᵉ, ev and 𝓔_t are the same in both.
@@ -200,7 +203,7 @@ ElasticResponse::ElasticResponse(const ElasticPlasticSolid& m, const SolidState&
   Fe_ = ElasticPlasticSolid::elasticDeformation(s.g, s.Fp);
   const kernels::ElasticEval<Real> ev = kernels::evaluateElastic(p_, Fe_);
   const Real Et = thermalPart(p_, ev, s);  // eq. (121)
-  sigma_ = stressFrom(ev, Et);
+  sigma_ = kernels::stressFrom(ev, Et);
   A_ = Et / kernels::thermalFactor(p_, ev.gamma);
   rho_ = p_.rho0 * s.g.determinant() * s.Fp.determinant();
 }

@@ -16,6 +16,7 @@
 
 #include "core/Real.hpp"
 #include "materials/AcousticTensor.hpp"
+#include "materials/Lanes.hpp"
 #include "materials/MaterialModel.hpp"
 #include "materials/Plasticity.hpp"
 #include "materials/SolidParams.hpp"
@@ -23,6 +24,13 @@
 #include "materials/Tensor.hpp"
 
 namespace cesf::materials {
+
+/// SolidStates of several SIMD lanes, one state a lane (the fields of SolidState).
+struct SolidStateLanes {
+  RealLanes rho, e, kappa;
+  Vec3Lanes v;
+  Mat3Lanes g, Fp;
+};
 
 /// The isotropic invariants (I₁, I₂, I₃) of a symmetric tensor (eq. 108).
 Vec3 invariants(const Mat3& C);
@@ -81,6 +89,11 @@ class ElasticPlasticSolid final : public SolidModel {
   ///     + ½(G − ρ dG/dρ) W I,   W = βĪ₁ + (1−β)Ī₂ − 3.
   /// RunError naming the state when it is invalid.
   Mat3 stress(const SolidState& s) const override;
+  /// stress() of several states at once, one in each SIMD lane (Lanes.hpp), bit for bit
+  /// stress() of each lane's state (the same kernels, operation for operation). `valid`
+  /// gets the lanes whose state stress() takes (finite, ρ > 0, det g > 0, det Fᵖ > 0: the
+  /// checks of checkSolidState); the others' stress is unspecified (no error is raised).
+  Mat3Lanes stress(const SolidStateLanes& s, LaneMask& valid) const;
   /// ∂σ/∂𝓔 at fixed g, Fᵖ, κ = −ρ̃ γ(ρ̃) I, ρ̃ = ρ₀ det(Fᵖ g): in the stress above only
   /// the thermal energy 𝓔_t = 𝓔 − 𝓔_h − 𝓔_s − 𝓔_w (eq. 121) depends on 𝓔 at fixed
   /// (g, Fᵖ, κ), with ∂𝓔_t/∂𝓔 = 1, and it enters through the Mie–Grüneisen pressure

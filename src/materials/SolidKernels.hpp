@@ -16,12 +16,18 @@
 #include <complex>
 
 #include "materials/Dual.hpp"
+#include "materials/Lanes.hpp"
 #include "materials/SolidParams.hpp"
 
 namespace cesf::materials::kernels {
 
 /// Real cube root.
 inline double cbrtT(double x) { return std::cbrt(x); }
+/// Lane by lane cube root (SIMD lanes: Lanes.hpp; each lane std::cbrt of its value).
+template <class Abi>
+std::experimental::simd<double, Abi> cbrtT(const std::experimental::simd<double, Abi>& x) {
+  return std::experimental::cbrt(x);
+}
 /// Complex cube root (principal branch; the argument is near the positive real axis).
 inline std::complex<double> cbrtT(const std::complex<double>& z) { return std::pow(z, 1.0 / 3.0); }
 /// Dual cube root (the derivative of the real one).
@@ -81,6 +87,60 @@ T thermalFactor(const SolidParams& p, const T& gamma) {
   return exp((p.gamma0 - gamma) / p.q);
 }
 
+// The 3 × 3 products, trace and inverse the kernels need, written out: the same operations
+// in the same order for every scalar type (Eigen's own for double may group the sums of a
+// product or a trace differently from those for a scalar type it has no packets of), so
+// that a SIMD lane computes what the double kernel computes for its state (Lanes.hpp).
+
+/// a b, each entry Σ_k a_ik b_kj summed in k's order.
+template <class T>
+Eigen::Matrix<T, 3, 3> product(const Eigen::Matrix<T, 3, 3>& a, const Eigen::Matrix<T, 3, 3>& b) {
+  Eigen::Matrix<T, 3, 3> c;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) c(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
+  return c;
+}
+
+/// a aᵀ, each entry Σ_k a_ik a_jk summed in k's order.
+template <class T>
+Eigen::Matrix<T, 3, 3> productTransposed(const Eigen::Matrix<T, 3, 3>& a) {
+  Eigen::Matrix<T, 3, 3> c;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) c(i, j) = a(i, 0) * a(j, 0) + a(i, 1) * a(j, 1) + a(i, 2) * a(j, 2);
+  return c;
+}
+
+/// tr a.
+template <class T>
+T trace(const Eigen::Matrix<T, 3, 3>& a) {
+  return a(0, 0) + a(1, 1) + a(2, 2);
+}
+
+/// a⁻¹ by cofactors: a⁻¹ = cof(a)ᵀ / det a, det a by the first row's cofactors.
+template <class T>
+Eigen::Matrix<T, 3, 3> inverse(const Eigen::Matrix<T, 3, 3>& a) {
+  Eigen::Matrix<T, 3, 3> c;  // c(j, i) = the cofactor of a_ij
+  c(0, 0) = a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1);
+  c(1, 0) = a(1, 2) * a(2, 0) - a(1, 0) * a(2, 2);
+  c(2, 0) = a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0);
+  c(0, 1) = a(0, 2) * a(2, 1) - a(0, 1) * a(2, 2);
+  c(1, 1) = a(0, 0) * a(2, 2) - a(0, 2) * a(2, 0);
+  c(2, 1) = a(0, 1) * a(2, 0) - a(0, 0) * a(2, 1);
+  c(0, 2) = a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1);
+  c(1, 2) = a(0, 2) * a(1, 0) - a(0, 0) * a(1, 2);
+  c(2, 2) = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+  const T invDet = 1.0 / (a(0, 0) * c(0, 0) + a(0, 1) * c(1, 0) + a(0, 2) * c(2, 0));
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) c(i, j) = c(i, j) * invDet;
+  return c;
+}
+
+/// Fᵉ = (Fᵖ g)⁻¹ (eqs. 98, 100).
+template <class T>
+Eigen::Matrix<T, 3, 3> elasticDeformation(const Eigen::Matrix<T, 3, 3>& g, const Eigen::Matrix<T, 3, 3>& Fp) {
+  return inverse(product(Fp, g));
+}
+
 /// Everything the stress needs, computed once from Fᵉ.
 template <class T>
 struct ElasticEval {
@@ -117,11 +177,14 @@ ElasticEval<T> evaluateElastic(const SolidParams& p, const Eigen::Matrix<T, 3, 3
   const T rhoGrho = -(ev.x / 3.0) * dGdx;         // ρ dG/dρ, since dx/dρ = −x/(3ρ)
   // B = b̄ − I is small near the hydrostat; writing the shear terms in B avoids the
   // cancellation of O(G) terms in the deviator (relative accuracy ~1e-14 instead of ~1e-12).
-  M3 B = (Fe * Fe.transpose()) / (ev.x * ev.x);
-  B.diagonal().array() -= 1.0;
-  const M3 B2 = B * B;
-  const T trB = B.trace();
-  const T trB2 = B2.trace();
+  const T x2 = ev.x * ev.x;
+  M3 B = productTransposed(Fe);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) B(i, j) = B(i, j) / x2;
+  for (int c = 0; c < 3; ++c) B(c, c) = B(c, c) - 1.0;
+  const M3 B2 = product(B, B);
+  const T trB = trace(B);
+  const T trB2 = trace(B2);
   const double beta = p.beta;
   // Ī₁ = 3 + tr B (eq. 108a · I₃^(−1/3)); Ī₂ = 3 + 2 tr B + ½((tr B)² − tr B²) (eq. 108b · I₃^(−2/3)).
   ev.W = beta * trB + (1.0 - beta) * (2.0 * trB + 0.5 * (trB * trB - trB2));  // βĪ₁ + (1−β)Ī₂ − 3
@@ -129,17 +192,41 @@ ElasticEval<T> evaluateElastic(const SolidParams& p, const Eigen::Matrix<T, 3, 3
   // σ_s = 2ρ Fᵉ ∂𝓔_s/∂Cᵉ Fᵉᵀ (eq. 101 for an isotropic 𝓔(I₁, I₂, I₃)):
   //     = G dev[β b̄ + (1−β)(Ī₁ b̄ − b̄²)] + ½(G − ρ dG/dρ) W I,
   // and β b̄ + (1−β)(Ī₁ b̄ − b̄²) = M + (isotropic), M = β B + (1−β)((1 + tr B) B − B²).
-  M3 M = beta * B + (1.0 - beta) * ((1.0 + trB) * B - B2);
-  const T trM = M.trace();
-  M.diagonal().array() -= trM / 3.0;
-  ev.sigmaS = ev.G * M;
-  ev.sigmaS.diagonal().array() += 0.5 * (ev.G - rhoGrho) * ev.W;
+  M3 M;
+  const T onePlusTrB = 1.0 + trB;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) M(i, j) = beta * B(i, j) + (1.0 - beta) * (onePlusTrB * B(i, j) - B2(i, j));
+  const T trM3 = trace(M) / 3.0;
+  const T iso = 0.5 * (ev.G - rhoGrho) * ev.W;
+  for (int c = 0; c < 3; ++c) M(c, c) = M(c, c) - trM3;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) ev.sigmaS(i, j) = ev.G * M(i, j);
+  for (int c = 0; c < 3; ++c) ev.sigmaS(c, c) = ev.sigmaS(c, c) + iso;
   return ev;
 }
 
 /// 𝓔_w (eq. 116).
-inline double workHardeningEnergy(const SolidParams& p, double kappa) {
-  return p.theta0 / p.rho0 * (kappa + (std::exp(-p.theta1 * kappa) - 1.0) / p.theta1);  // eq. (116)
+template <class T>
+T workHardeningEnergy(const SolidParams& p, const T& kappa) {
+  using std::exp;
+  return p.theta0 / p.rho0 * (kappa + (exp(-p.theta1 * kappa) - 1.0) / p.theta1);  // eq. (116)
+}
+
+/// 𝓔_t = 𝓔 − 𝓔_h − 𝓔_s − 𝓔_w (eq. 121) of the state of energy e and hardening κ whose
+/// elastic response is ev.
+template <class T>
+T thermalPart(const SolidParams& p, const ElasticEval<T>& ev, const T& e, const T& kappa) {
+  return e - ev.Eh - ev.Es - workHardeningEnergy(p, kappa);  // eq. (121)
+}
+
+/// Eq. (101) in closed form from the elastic response ev and the thermal energy Et (eq.
+/// 121): the shear part less the hydrostatic and the Mie–Grüneisen thermal pressure.
+template <class T>
+Eigen::Matrix<T, 3, 3> stressFrom(const ElasticEval<T>& ev, const T& Et) {
+  Eigen::Matrix<T, 3, 3> sigma = ev.sigmaS;
+  const T P = ev.Ph + ev.rho * ev.gamma * Et;
+  for (int c = 0; c < 3; ++c) sigma(c, c) = sigma(c, c) - P;
+  return sigma;
 }
 
 /// Cauchy stress at fixed entropy: the thermal energy is 𝓔_t = A · exp[(γ₀ − γ)/q] with
@@ -150,7 +237,8 @@ Eigen::Matrix<T, 3, 3> stressAtEntropy(const SolidParams& p, const Eigen::Matrix
   const ElasticEval<T> ev = evaluateElastic(p, Fe);
   const T Pt = ev.rho * ev.gamma * (A * thermalFactor(p, ev.gamma));  // −2ρ I₃ ∂𝓔_t/∂I₃ = ρ γ 𝓔_t (eqs. 111, 112)
   Eigen::Matrix<T, 3, 3> s = ev.sigmaS;
-  s.diagonal().array() -= ev.Ph + Pt;
+  const T P = ev.Ph + Pt;
+  for (int c = 0; c < 3; ++c) s(c, c) = s(c, c) - P;
   return s;
 }
 

@@ -81,9 +81,13 @@ SolidPhysics::SolidPhysics(std::shared_ptr<const materials::ElasticPlasticSolid>
   storePrimitive(s, loadVec3(absentA_ + ASIG), absentQ_);
 }
 
-void SolidPhysics::primToCons(const Real* q, Real* U) const {
-  const Real rho = q[QRHO];
-  Real v2 = 0;
+namespace {
+/// U of the primitive vector q (eq. 93) for T = Real or SIMD lanes of Real (one state a
+/// lane): the same operations for both.
+template <class T>
+void primToConsOf(const T* q, T* U) {
+  const T rho = q[QRHO];
+  T v2 = 0.0;
   for (int c = 0; c < 3; ++c) {
     U[UMX + c] = rho * q[QU + c];
     v2 += q[QU + c] * q[QU + c];
@@ -96,6 +100,9 @@ void SolidPhysics::primToCons(const Real* q, Real* U) const {
   }
   U[URHOK] = rho * q[QK];
 }
+}  // namespace
+
+void SolidPhysics::primToCons(const Real* q, Real* U) const { primToConsOf(q, U); }
 
 void SolidPhysics::absentState(Real* q, Real* a) const {
   for (int c = 0; c < kNumPrim; ++c) q[c] = absentQ_[c];
@@ -200,9 +207,125 @@ void SolidPhysics::correctRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, co
   correctRows(d, n, q, opt_.tractionIncrement ? t.data() : nullptr, dU, qOut);
 }
 
+namespace {
+using materials::LaneMask;
+using materials::Mat3Lanes;
+using materials::RealLanes;
+namespace stdx = materials::stdx;
+
+/// correctableState and the model's stress of the conserved states in the lanes: the
+/// lanes where both take the state (the others' s and σ unspecified).
+LaneMask stressOfConservedLanes(const materials::ElasticPlasticSolid& m, const RealLanes* U,
+                                materials::SolidStateLanes& s, Mat3Lanes& sigma) {
+  // detail::stateFromConserved, lane by lane.
+  s.rho = U[URHO];
+  LaneMask ok = s.rho > 0.0 && stdx::isfinite(s.rho);
+  const RealLanes inv = 1.0 / s.rho;
+  for (int c = 0; c < 3; ++c) s.v(c) = U[UMX + c] * inv;
+  s.e = U[UENER] * inv - 0.5 * (s.v(0) * s.v(0) + s.v(1) * s.v(1) + s.v(2) * s.v(2));  // eq. (99)
+  for (int c = 0; c < 9; ++c) {
+    s.g.data()[c] = U[UG + c];
+    s.Fp.data()[c] = U[UFP + c] * inv;
+  }
+  s.kappa = U[URHOK] * inv;
+  // correctableState's conditions, then the model's (stress() would throw).
+  ok = ok && stdx::isfinite(s.e) && s.g.determinant() > 0.0 && s.Fp.determinant() > 0.0;
+  LaneMask valid;
+  sigma = m.stress(s, valid);
+  return ok && valid;
+}
+
+/// SolidPhysics::tracedTraction of the traced states q in the lanes (no plastic return).
+void tracedTractionLanes(const materials::ElasticPlasticSolid& m, int d, const RealLanes* q, RealLanes* t) {
+  RealLanes U[kNumCons];
+  primToConsOf(q, U);
+  materials::SolidStateLanes s;
+  Mat3Lanes sigma;
+  const LaneMask ok = stressOfConservedLanes(m, U, s, sigma);
+  for (int c = 0; c < 3; ++c) {
+    t[c] = sigma(c, d);
+    stdx::where(!ok, t[c]) = std::numeric_limits<Real>::quiet_NaN();
+  }
+}
+}  // namespace
+
+void SolidPhysics::tracedTractionRow(int d, int n, const hydro::RowsIn<kNumPrim>& q,
+                                     const hydro::RowsOut<3>& t) const {
+  int i0 = 0;
+  if (!opt_.returnCorrectedStates) {  // (a plastic return is an iteration: one by one)
+    constexpr int w = static_cast<int>(RealLanes::size());
+    for (; i0 + w <= n; i0 += w) {
+      RealLanes qi[kNumPrim], ti[3];
+      for (int c = 0; c < kNumPrim; ++c) qi[c].copy_from(q[c] + i0, stdx::element_aligned);
+      tracedTractionLanes(*model_, d, qi, ti);
+      for (int c = 0; c < 3; ++c) ti[c].copy_to(t[c] + i0, stdx::element_aligned);
+    }
+  }
+  for (int i = i0; i < n; ++i) {
+    Real qi[kNumPrim], ti[3];
+    for (int c = 0; c < kNumPrim; ++c) qi[c] = q[c][i];
+    tracedTraction(d, qi, ti);
+    for (int c = 0; c < 3; ++c) t[c][i] = ti[c];
+  }
+}
+
+void SolidPhysics::correctLanes(int d, int i, const hydro::RowsIn<kNumPrim>& q, const Real* const* t,
+                                const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
+  // Step 1. U of the traced states plus the transverse increments (eqs. 56, 58).
+  RealLanes qi[kNumPrim], U[kNumCons];
+  for (int c = 0; c < kNumPrim; ++c) qi[c].copy_from(q[c] + i, stdx::element_aligned);
+  primToConsOf(qi, U);
+  for (int c = 0; c < kNumCons; ++c) U[c] += RealLanes(dU[c] + i, stdx::element_aligned);
+  // Step 2. The states, and where they are admissible.
+  materials::SolidStateLanes s;
+  Mat3Lanes sigma;
+  LaneMask ok = stressOfConservedLanes(*model_, U, s, sigma);
+  RealLanes sn[3] = {sigma(0, d), sigma(1, d), sigma(2, d)};
+  // Step 3. The traction increment (correctRows): the traced states' traction given or
+  // computed (tracedTraction: NaN where the model refuses the traced state).
+  if (opt_.tractionIncrement) {
+    RealLanes t0[3];
+    if (t) {
+      for (int c = 0; c < 3; ++c) t0[c].copy_from(t[c] + i, stdx::element_aligned);
+    } else {
+      tracedTractionLanes(*model_, d, qi, t0);
+    }
+    ok = ok && !stdx::isnan(t0[0]);
+    for (int c = 0; c < 3; ++c) sn[c] = (qi[QSIG + c] + sn[c]) - t0[c];
+  }
+  // Step 4. The corrected primitives (storePrimitive), kept where admissible
+  // (detail::admissiblePrimitive: the sum of the components finite, ρ > 0, det g > 0 and
+  // det Fᵖ > 0, which the g and Fᵖ of Step 2 already passed), else the traced states.
+  RealLanes out[kNumPrim];
+  out[QRHO] = s.rho;
+  for (int c = 0; c < 3; ++c) out[QU + c] = s.v(c);
+  out[QE] = s.e;
+  for (int c = 0; c < 9; ++c) {
+    out[QG + c] = s.g.data()[c];
+    out[QFP + c] = s.Fp.data()[c];
+  }
+  out[QK] = s.kappa;
+  for (int c = 0; c < 3; ++c) out[QSIG + c] = sn[c];
+  RealLanes sum = 0.0;
+  for (int c = 0; c < kNumPrim; ++c) sum += out[c];
+  ok = ok && stdx::isfinite(sum);
+  for (int c = 0; c < kNumPrim; ++c) {
+    stdx::where(!ok, out[c]) = qi[c];
+    out[c].copy_to(qOut[c] + i, stdx::element_aligned);
+  }
+}
+
 void SolidPhysics::correctRows(int d, int n, const hydro::RowsIn<kNumPrim>& q, const Real* const* t,
                                const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
-  for (int i = 0; i < n; ++i) {
+  // Whole groups of states in SIMD lanes (bit for bit the loop below: a unit test), the
+  // rest one by one; all one by one where a state beyond the yield surface is returned
+  // first (a plastic return is an iteration).
+  int i0 = 0;
+  if (!opt_.returnCorrectedStates) {
+    constexpr int w = static_cast<int>(RealLanes::size());
+    for (; i0 + w <= n; i0 += w) correctLanes(d, i0, q, t, dU, qOut);
+  }
+  for (int i = i0; i < n; ++i) {
     Real qi[kNumPrim], U[kNumCons];
     for (int c = 0; c < kNumPrim; ++c) qi[c] = q[c][i];
     // Step 1. U of the traced state plus the transverse increments (eqs. 56, 58).

@@ -213,6 +213,9 @@ class SolidPhysics {
   /// vector (eq. 93 and back, as correctRow converts), into t; NaN where s is not one the
   /// model takes (ρ, det g, det Fᵖ, 𝓔 not admissible, or the model refuses it).
   void tracedTraction(int d, const Real* q, Real* t) const;
+  /// tracedTraction of the n traced states of rows q into rows t, bit for bit (whole groups
+  /// of states in SIMD lanes, the rest one by one).
+  void tracedTractionRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsOut<3>& t) const;
   /// The fluxes of eq. (93) through n faces normal to d: the stick solution of the two
   /// traced states (LinearStick.hpp), each side linearized about its cell (aux), the
   /// state at the face sampled from the waves, and its flux.
@@ -234,6 +237,11 @@ class SolidPhysics {
   /// correctRow's loop, with t null (tracedTraction computed per state) or given.
   void correctRows(int d, int n, const hydro::RowsIn<kNumPrim>& q, const Real* const* t,
                    const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const;
+  /// correctRows on the faces i .. i + |materials::RealLanes| − 1, one state in each SIMD
+  /// lane: the same operations on the same values (bit for bit the loop), the refusals as
+  /// masks (the model's through ElasticPlasticSolid::stress of lanes).
+  void correctLanes(int d, int i, const hydro::RowsIn<kNumPrim>& q, const Real* const* t,
+                    const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const;
 
   std::shared_ptr<const materials::ElasticPlasticSolid> model_;
   SolidOptions opt_;

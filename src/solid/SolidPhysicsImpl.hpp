@@ -34,7 +34,8 @@ inline materials::SolidState stateFromConserved(const Real* u, std::ptrdiff_t st
   const Real inv = 1 / rho;
   s.rho = rho;
   for (int c = 0; c < 3; ++c) s.v(c) = u[(UMX + c) * stride] * inv;
-  s.e = u[UENER * stride] * inv - 0.5 * s.v.squaredNorm();  // eq. (99)
+  // eq. (99); v·v summed in order (as the SIMD lanes of SolidPhysics::correctRows do)
+  s.e = u[UENER * stride] * inv - 0.5 * (s.v(0) * s.v(0) + s.v(1) * s.v(1) + s.v(2) * s.v(2));
   for (int c = 0; c < 9; ++c) {
     s.g.data()[c] = u[(UG + c) * stride];
     s.Fp.data()[c] = u[(UFP + c) * stride] * inv;
@@ -322,15 +323,22 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       qm(i, j, k, c) = lo[c];
       qp(i, j, k, c) = hi[c];
     }
-    // Step 6. The model's traction of each traced state, which its corrections subtract.
-    if (traced) {
-      Real t[3];
-      tracedTraction(d, lo, t);
-      for (int c = 0; c < 3; ++c) tm(i, j, k, c) = t[c];
-      tracedTraction(d, hi, t);
-      for (int c = 0; c < 3; ++c) tp(i, j, k, c) = t[c];
-    }
   });
+  // Step 6. The model's traction of each traced state, which its corrections subtract
+  // (row by row: tracedTractionRow takes groups of states in SIMD lanes).
+  if (!traced) return;
+  int lo[3], hi[3];
+  boxBounds3(cells, lo, hi);
+  const int n = hi[0] - lo[0] + 1;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (const auto& [qs, ts] : {std::pair<View, View>{qm, tm}, std::pair<View, View>{qp, tp}}) {
+        hydro::RowsIn<kNumPrim> qr;
+        hydro::RowsOut<3> tr;
+        for (int c = 0; c < kNumPrim; ++c) qr[c] = qs.rowAt(lo[0], j, k, c);
+        for (int c = 0; c < 3; ++c) tr[c] = ts.rowAt(lo[0], j, k, c);
+        tracedTractionRow(d, n, qr, tr);
+      }
 }
 
 template <int D>

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -686,6 +687,83 @@ TEST_CASE("solid: with returnCorrectedStates a corrected state beyond the yield 
   }
 }
 
+namespace {
+/// The ranges of randomCopperState.
+struct RandomStateRanges {
+  Real elastic;   ///< entries of Fᵉ − I uniform in ±elastic
+  Real plastic;   ///< entries of Fᵖ − I uniform in ±plastic (det Fᵖ made > 0)
+  Real velocity;  ///< components of v uniform in ±velocity
+  Real kappa;     ///< κ uniform in [0, kappa]
+  Real thermal;   ///< 𝓔 = 𝓔₀ + thermal·u·(|𝓔₀| + 1e-3), 𝓔₀ the energy of 𝓔_t = 0, u in ±1
+};
+
+/// A random deformed, plastically strained, moving copper state, hot or below the cold
+/// curve, with ρ = ρ̃ (eq. 96).
+materials::SolidState randomCopperState(const materials::ElasticPlasticSolid& model, std::mt19937& gen,
+                                        const RandomStateRanges& r) {
+  std::uniform_real_distribution<Real> u(-1, 1);
+  materials::SolidState s;
+  Mat3 e, p;
+  for (int c = 0; c < 9; ++c) {
+    e.data()[c] = r.elastic * u(gen);
+    p.data()[c] = r.plastic * u(gen);
+  }
+  s.Fp = Mat3::Identity() + p;
+  if (s.Fp.determinant() < 0) s.Fp.col(0) *= -1;
+  s.g = s.Fp.inverse() * (Mat3::Identity() + e).inverse();  // Fᵉ = (Fᵖ g)⁻¹ = I + e
+  s.rho = model.referenceDensity() * s.g.determinant() * s.Fp.determinant();
+  s.v = r.velocity * Vec3(u(gen), u(gen), u(gen));
+  s.kappa = r.kappa * std::fabs(u(gen));
+  const Real e0 = model.energyWithZeroThermal(s.g, s.Fp, s.kappa);
+  s.e = e0 + r.thermal * u(gen) * (std::fabs(e0) + 1e-3);
+  return s;
+}
+
+/// n random traced states and transverse increments by rows (component c of state i at
+/// [c·n + i]): copper strained by up to 2 % elastically and 30 % plastically, hot or below
+/// the cold curve, moving; increments from 1e-6 to 10 times the state (so that many
+/// corrected states are inadmissible: ρ ≤ 0, det g ≤ 0, det Fᵖ ≤ 0); every tenth traced
+/// state itself not admissible (det Fᵖ < 0: its traced traction is NaN).
+void randomCorrections(const materials::ElasticPlasticSolid& model, int n, unsigned seed, std::vector<Real>& q,
+                       std::vector<Real>& dU) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  q.assign(static_cast<std::size_t>(kNumPrim) * n, 0);
+  dU.assign(static_cast<std::size_t>(kNumCons) * n, 0);
+  const auto shared = std::make_shared<materials::ElasticPlasticSolid>(model);
+  for (int i = 0; i < n; ++i) {
+    materials::SolidState s = randomCopperState(model, gen, {0.02, 0.3, 1.0, 0.3, 0.05});
+    const Vec3 sn = model.stress(s).col(i % 3);
+    if (i % 10 == 0) s.Fp.col(0) *= -1;  // det Fᵖ < 0
+    Real qi[kNumPrim];
+    storePrimitive(s, sn + 1e-3 * Vec3(u(gen), u(gen), u(gen)), qi);
+    Real Ui[kNumCons];
+    SolidPhysics(shared, SolidOptions{}).primToCons(qi, Ui);
+    const Real scale = std::pow(10.0, -6 + 7 * std::fabs(u(gen)));
+    for (int c = 0; c < kNumPrim; ++c) q[c * n + i] = qi[c];
+    for (int c = 0; c < kNumCons; ++c) dU[c * n + i] = scale * u(gen) * (std::fabs(Ui[c]) + 1e-3);
+  }
+}
+
+/// The number of entries of a and b with the same bits.
+int sameBits(const std::vector<Real>& a, const std::vector<Real>& b) {
+  int same = 0;
+  for (std::size_t m = 0; m < a.size(); ++m) same += std::memcmp(&a[m], &b[m], sizeof(Real)) == 0;
+  return same;
+}
+
+/// The number of the n states of rows `out` that are bit for bit those of rows q (kept).
+int keptStates(const std::vector<Real>& out, const std::vector<Real>& q, int n) {
+  int kept = 0;
+  for (int i = 0; i < n; ++i) {
+    bool k = true;
+    for (int c = 0; c < kNumPrim; ++c) k = k && std::memcmp(&out[c * n + i], &q[c * n + i], sizeof(Real)) == 0;
+    kept += k;
+  }
+  return kept;
+}
+}  // namespace
+
 TEST_CASE("solid: the corrections with the tracing's traced tractions are those that compute them, bit for bit",
           "[solid]") {
   // hydro::TracedAux: in 3D the driver has the tracing compute tracedTraction of each
@@ -697,36 +775,10 @@ TEST_CASE("solid: the corrections with the tracing's traced tractions are those 
   // admissible (det Fᵖ < 0: the traced traction is NaN), in every direction and with each
   // option that changes the traction, the two forms give the same bits.
   const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
-  std::mt19937 gen(12);
-  std::uniform_real_distribution<Real> u(-1, 1);
   constexpr int n = 400;
-  std::vector<Real> q(kNumPrim * n), dU(kNumCons * n), t(3 * n), o1(kNumPrim * n), o2(kNumPrim * n);
+  std::vector<Real> q, dU, t(3 * n), o1(kNumPrim * n), o2(kNumPrim * n);
+  randomCorrections(*model, n, 12, q, dU);
   int refused = 0;
-  for (int i = 0; i < n; ++i) {
-    materials::SolidState s;
-    Mat3 e, p;
-    for (int c = 0; c < 9; ++c) {
-      e.data()[c] = 0.02 * u(gen);
-      p.data()[c] = 0.3 * u(gen);
-    }
-    s.Fp = Mat3::Identity() + p;
-    if (s.Fp.determinant() < 0) s.Fp.col(0) *= -1;
-    s.g = (s.Fp.inverse() * (Mat3::Identity() + e).inverse());  // Fᵉ = (Fᵖ g)⁻¹ = I + e
-    s.rho = model->referenceDensity() * s.g.determinant() * s.Fp.determinant();
-    s.v = Vec3(u(gen), u(gen), u(gen));
-    s.kappa = 0.3 * std::fabs(u(gen));
-    const Real e0 = model->energyWithZeroThermal(s.g, s.Fp, s.kappa);
-    s.e = e0 + 0.05 * u(gen) * (std::fabs(e0) + 1e-3);
-    const Vec3 sn = model->stress(s).col(i % 3);
-    if (i % 10 == 0) s.Fp.col(0) *= -1;  // det Fᵖ < 0
-    Real qi[kNumPrim];
-    storePrimitive(s, sn + 1e-3 * Vec3(u(gen), u(gen), u(gen)), qi);
-    Real Ui[kNumCons];
-    SolidPhysics(model, SolidOptions{}).primToCons(qi, Ui);
-    const Real scale = std::pow(10.0, -6 + 7 * std::fabs(u(gen)));
-    for (int c = 0; c < kNumPrim; ++c) q[c * n + i] = qi[c];
-    for (int c = 0; c < kNumCons; ++c) dU[c * n + i] = scale * u(gen) * (std::fabs(Ui[c]) + 1e-3);
-  }
   for (const bool ret : {false, true})
     for (const bool inc : {true, false}) {
       SolidOptions opt;
@@ -755,13 +807,7 @@ TEST_CASE("solid: the corrections with the tracing's traced tractions are those 
         }
         phys.correctRow(d, n, qr, ar, ur, r1);
         phys.correctRow(d, n, qr, ar, tr, ur, r2);
-        int kept = 0, same = 0;
-        for (int i = 0; i < n; ++i) {
-          bool k = true;
-          for (int c = 0; c < kNumPrim; ++c) k = k && std::memcmp(&o1[c * n + i], &q[c * n + i], sizeof(Real)) == 0;
-          kept += k;
-        }
-        for (std::size_t m = 0; m < o1.size(); ++m) same += std::memcmp(&o1[m], &o2[m], sizeof(Real)) == 0;
+        const int kept = keptStates(o1, q, n), same = sameBits(o1, o2);
         INFO("returnCorrectedStates " << ret << ", tractionIncrement " << inc << ", d = " << d << ": " << kept
                                       << " of " << n << " traced states kept");
         CHECK(same == static_cast<int>(o1.size()));
@@ -771,3 +817,133 @@ TEST_CASE("solid: the corrections with the tracing's traced tractions are those 
     }
   CHECK(refused > 0);  // traced states whose own traction is refused (NaN) are among them
 }
+
+TEST_CASE("solid: the corrections in SIMD lanes are the corrections one by one, bit for bit", "[solid]") {
+  // SolidPhysics::correctRows takes whole groups of |RealLanes| states in SIMD lanes
+  // (correctLanes) and the rest of a row one by one. Row by row against state by state
+  // (a row of one state is all rest) on the random states above (many corrected states
+  // refused: ρ ≤ 0, det g ≤ 0, det Fᵖ ≤ 0, below the cold curve; traced states refused),
+  // with and without the traction increment, with traced tractions given and computed,
+  // in every direction: the same bits. A row length that is no multiple of the lanes
+  // puts a rest at the end.
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const int w = static_cast<int>(materials::RealLanes::size());
+  const int n = 50 * w + 3;
+  std::vector<Real> q, dU, t(3 * n), o1(kNumPrim * n), o2(kNumPrim * n);
+  randomCorrections(*model, n, 21, q, dU);
+  for (const bool inc : {true, false})
+    for (const bool given : {false, true}) {
+      SolidOptions opt;
+      opt.tractionIncrement = inc;
+      const SolidPhysics phys(model, opt);
+      for (int d = 0; d < 3; ++d) {
+        for (int i = 0; i < n; ++i) {
+          Real qi[kNumPrim], ti[3];
+          for (int c = 0; c < kNumPrim; ++c) qi[c] = q[c * n + i];
+          phys.tracedTraction(d, qi, ti);
+          for (int c = 0; c < 3; ++c) t[c * n + i] = ti[c];
+        }
+        {  // the tracing's row form of tracedTraction (SIMD lanes and a rest)
+          std::vector<Real> t2(3 * n);
+          hydro::RowsIn<kNumPrim> qr;
+          hydro::RowsOut<3> tr;
+          for (int c = 0; c < kNumPrim; ++c) qr[c] = &q[c * n];
+          for (int c = 0; c < 3; ++c) tr[c] = &t2[c * n];
+          phys.tracedTractionRow(d, n, qr, tr);
+          int same = 0, nan = 0;
+          for (int m = 0; m < 3 * n; ++m) {
+            same += std::memcmp(&t[m], &t2[m], sizeof(Real)) == 0;
+            nan += std::isnan(t[m]);
+          }
+          CHECK(same == 3 * n);
+          CHECK(nan > 0);  // refused traced states among them
+        }
+        // Rows starting at state i0, m states long.
+        auto rows = [&](int i0, int m, std::vector<Real>& out) {
+          hydro::RowsIn<kNumPrim> qr;
+          hydro::RowsIn<SolidPhysics::kNumAux> ar{};
+          hydro::RowsIn<SolidPhysics::kNumTracedAux> tr;
+          hydro::RowsIn<kNumCons> ur;
+          hydro::RowsOut<kNumPrim> r;
+          for (int c = 0; c < kNumPrim; ++c) {
+            qr[c] = &q[c * n + i0];
+            r[c] = &out[c * n + i0];
+          }
+          for (int c = 0; c < kNumCons; ++c) ur[c] = &dU[c * n + i0];
+          for (int c = 0; c < 3; ++c) tr[c] = &t[c * n + i0];
+          if (given)
+            phys.correctRow(d, m, qr, ar, tr, ur, r);
+          else
+            phys.correctRow(d, m, qr, ar, ur, r);
+        };
+        rows(0, n, o1);
+        for (int i = 0; i < n; ++i) rows(i, 1, o2);
+        const int kept = keptStates(o2, q, n), same = sameBits(o1, o2);
+        INFO("tractionIncrement " << inc << ", tractions given " << given << ", d = " << d << ": " << kept << " of "
+                                  << n << " traced states kept");
+        CHECK(same == static_cast<int>(o1.size()));
+        CHECK(kept > n / 20);     // corrected states refused
+        CHECK(kept < n - n / 4);  // and taken
+      }
+    }
+}
+
+TEST_CASE("solid: the stress of states in SIMD lanes is the stress of each, bit for bit", "[solid]") {
+  // ElasticPlasticSolid::stress of lanes (the kernels of SolidKernels.hpp on lanes) against
+  // stress() of each lane's state, on random deformed, plastically strained, hot and cold
+  // states, and with invalid ones among them (a NaN, ρ ≤ 0, det g ≤ 0, det Fᵖ ≤ 0): the
+  // same bits where stress() takes the state, and `valid` false exactly where it throws.
+  const materials::ElasticPlasticSolid model(materials::copperSolid());
+  const int w = static_cast<int>(materials::RealLanes::size());
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  int taken = 0, refused = 0;
+  for (int group = 0; group < 200; ++group) {
+    std::vector<materials::SolidState> st(static_cast<std::size_t>(w));
+    materials::SolidStateLanes sl;
+    for (int l = 0; l < w; ++l) {
+      materials::SolidState& s = st[static_cast<std::size_t>(l)];
+      s = randomCopperState(model, gen, {0.05, 0.3, 1.0, 0.5, 0.1});
+      switch ((group * w + l) % 13) {
+        case 1: s.rho = -s.rho; break;
+        case 2: s.g.col(1) *= -1; break;
+        case 3: s.Fp.col(2) *= -1; break;
+        case 4: s.e = std::numeric_limits<Real>::quiet_NaN(); break;
+        case 5: s.v(2) = std::numeric_limits<Real>::infinity(); break;
+        default: break;
+      }
+      sl.rho[l] = s.rho;
+      sl.e[l] = s.e;
+      sl.kappa[l] = s.kappa;
+      for (int c = 0; c < 3; ++c) sl.v(c)[l] = s.v(c);
+      for (int c = 0; c < 9; ++c) {
+        sl.g.data()[c][l] = s.g.data()[c];
+        sl.Fp.data()[c][l] = s.Fp.data()[c];
+      }
+    }
+    materials::LaneMask valid;
+    const materials::Mat3Lanes sig = model.stress(sl, valid);
+    for (int l = 0; l < w; ++l) {
+      bool throws = false;
+      Mat3 ref;
+      try {
+        ref = model.stress(st[static_cast<std::size_t>(l)]);
+      } catch (const RunError&) {
+        throws = true;
+      }
+      CHECK(valid[l] == !throws);
+      if (throws) {
+        ++refused;
+        continue;
+      }
+      ++taken;
+      for (int c = 0; c < 9; ++c) {
+        const Real a = sig.data()[c][l], b = ref.data()[c];
+        CHECK(std::memcmp(&a, &b, sizeof(Real)) == 0);
+      }
+    }
+  }
+  CHECK(taken > 100 * w);
+  CHECK(refused > 20 * w);
+}
+
