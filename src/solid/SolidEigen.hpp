@@ -66,18 +66,23 @@ inline constexpr std::array<int, kNumZeroWaves> kZeroWavePrim = {
     QRHO,    QE,      QG + 0,  QG + 1,  QG + 2,  QG + 3,  QG + 4,  QG + 5,  QG + 6,  QG + 7, QG + 8,
     QFP + 0, QFP + 1, QFP + 2, QFP + 3, QFP + 4, QFP + 5, QFP + 6, QFP + 7, QFP + 8, QK};
 
-/// What the characteristic decomposition needs of one cell and one direction d.
-struct SolidWaves {
+/// What the characteristic decomposition needs of one cell and one direction d (T: Real,
+/// or SIMD lanes of Real for several cells at once, as the face fluxes take them).
+template <class T>
+struct BasicSolidWaves {
+  using V3 = Eigen::Matrix<T, 3, 1>;
+  using M3 = Eigen::Matrix<T, 3, 3>;
   int d = 0;                     ///< the grid direction, n = e_d
-  Real vn = 0;                   ///< v_n = v·n
-  Real rho = 0;                  ///< ρ, the state's density
-  Real invRho = 0;               ///< 1/ρ
-  Vec3 sn = Vec3::Zero();        ///< σ e_n, the traction on the faces normal to n
-  Mat3 g = Mat3::Identity();     ///< g
-  Vec3 lam = Vec3::Zero();       ///< λ_ac,k > 0, descending (eq. 139 with the state's ρ)
-  Vec3 invLam = Vec3::Zero();    ///< 1/λ_ac,k
-  Mat3 X = Mat3::Identity();     ///< X_ac: column k the unit polarisation of λ_ac,k (orthonormal)
+  T vn = 0.0;                    ///< v_n = v·n
+  T rho = 0.0;                   ///< ρ, the state's density
+  T invRho = 0.0;                ///< 1/ρ
+  V3 sn = V3::Zero();            ///< σ e_n, the traction on the faces normal to n
+  M3 g = M3::Identity();         ///< g
+  V3 lam = V3::Zero();           ///< λ_ac,k > 0, descending (eq. 139 with the state's ρ)
+  V3 invLam = V3::Zero();        ///< 1/λ_ac,k
+  M3 X = M3::Identity();         ///< X_ac: column k the unit polarisation of λ_ac,k (orthonormal)
 };
+using SolidWaves = BasicSolidWaves<Real>;
 
 /// The cell's SolidWaves for direction d from its density, velocity, g, traction σ e_d
 /// and the acoustic decomposition `modes` of 𝒜_nn, n = e_d (eq. 139). RunError naming
@@ -142,16 +147,17 @@ inline void amplitudes(const SolidWaves& w, const Real dq[kNumPrim], Real alpha[
 ///   dρ = α_ρ − ρ n·u,  dv = X_ac Λ_ac t,  d𝓔 = α_𝓔 + (σe_n)·u/ρ,
 ///   d(g e_n) = α_{g e_n} − g u,  d(σe_n) = ρ X_ac Λ_ac² s,
 /// and dq = α for the other g columns, Fᵖ and κ.
-inline void synthesize(const SolidWaves& w, const Real alpha[kNumWaves], Real dq[kNumPrim]) {
+template <class T>
+void synthesize(const BasicSolidWaves<T>& w, const T alpha[kNumWaves], T dq[kNumPrim]) {
   // Step 1. The acoustic sums s = c₋ + c₊, t = c₋ − c₊, scaled by Λ and Λ².
-  Real s[3], lt[3], l2s[3];
+  T s[3], lt[3], l2s[3];
   for (int k = 0; k < 3; ++k) {
     s[k] = alpha[kWaveMinus + k] + alpha[kWavePlus + k];
     lt[k] = w.lam(k) * (alpha[kWaveMinus + k] - alpha[kWavePlus + k]);
     l2s[k] = w.rho * w.lam(k) * w.lam(k) * s[k];
   }
   // Step 2. u = X s; dv = X Λ t and d(σe_n) = ρ X Λ² s (eq. 138 rows v, σe_n).
-  Real u[3];
+  T u[3];
   for (int a = 0; a < 3; ++a) {
     u[a] = w.X(a, 0) * s[0] + w.X(a, 1) * s[1] + w.X(a, 2) * s[2];
     dq[QU + a] = w.X(a, 0) * lt[0] + w.X(a, 1) * lt[1] + w.X(a, 2) * lt[2];
@@ -162,7 +168,7 @@ inline void synthesize(const SolidWaves& w, const Real alpha[kNumWaves], Real dq
   dq[QE] = alpha[1] + (w.sn(0) * u[0] + w.sn(1) * u[1] + w.sn(2) * u[2]) * w.invRho;
   for (int c = 0; c < 18; ++c) dq[QG + c] = alpha[2 + c];
   dq[QK] = alpha[20];
-  Real* gn = dq + QG + tensorEntry(0, w.d);  // column n of g
+  T* gn = dq + QG + tensorEntry(0, w.d);  // column n of g
   for (int mu = 0; mu < 3; ++mu) gn[mu] -= w.g(mu, 0) * u[0] + w.g(mu, 1) * u[1] + w.g(mu, 2) * u[2];
 }
 

@@ -366,61 +366,105 @@ void SolidPhysics::correctRows(int d, int n, const hydro::RowsIn<kNumPrim>& q, c
   }
 }
 
+namespace {
+/// The fluxes of fluxRow through the faces i .. i + |V| − 1, one face in each SIMD lane
+/// (V: RealLanes, or one lane for the rest of a row): the same operations for every
+/// lane count, branches as masks.
+template <class V>
+void fluxLanes(int d, int i, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<SolidPhysics::kNumAux>& aL,
+               const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<SolidPhysics::kNumAux>& aR,
+               const hydro::RowsOut<kNumCons>& F) {
+  using Mask = typename V::mask_type;
+  const int o = AWAVE + 12 * d;
+  // Step 1. Both sides: the traced states, linearized about their cells (eq. 139).
+  V l[kNumPrim], r[kNumPrim];
+  for (int c = 0; c < kNumPrim; ++c) {
+    l[c].copy_from(qL[c] + i, stdx::element_aligned);
+    r[c].copy_from(qR[c] + i, stdx::element_aligned);
+  }
+  auto sideOf = [&](const V* s, const hydro::RowsIn<SolidPhysics::kNumAux>& a) {
+    BasicAcousticSide<V> sd;
+    sd.rho = s[QRHO];
+    for (int c = 0; c < 3; ++c) {
+      sd.v(c) = s[QU + c];
+      sd.t(c) = s[QSIG + c];
+      sd.lam(c).copy_from(a[o + c] + i, stdx::element_aligned);
+    }
+    for (int c = 0; c < 9; ++c) sd.X.data()[c].copy_from(a[o + 3 + c] + i, stdx::element_aligned);
+    return sd;
+  };
+  const BasicAcousticSide<V> L = sideOf(l, aL), R = sideOf(r, aR);
+  // Step 2. The stick solution (eq. 132) and its wave amplitudes (eq. 140).
+  Mask ok;
+  const BasicStickStar<V> st = stickStar(L, R, ok);
+  if (!stdx::all_of(ok)) [[unlikely]] {
+    const int m = stdx::find_first_set(!ok);
+    const Vec3 lamL(L.lam(0)[m], L.lam(1)[m], L.lam(2)[m]), lamR(R.lam(0)[m], R.lam(1)[m], R.lam(2)[m]);
+    throw RunError("solid stick Riemann solver: the sum of the impedances is not positive definite "
+                   "(acoustic speeds left " +
+                   materials::formatVec3(lamL) + ", right " + materials::formatVec3(lamR) + ")");
+  }
+  // Step 3. The state at the face: the side the contact leaves behind (v*_d ≥ 0: the
+  // left), plus those of its acoustic waves that have crossed to the face's other side
+  // (left "−" waves of speed v_d − λ_k < 0, right "+" waves of speed v_d + λ_k > 0).
+  const Mask fromLeft = st.v(d) >= 0.0;
+  V base[kNumPrim];
+  for (int c = 0; c < kNumPrim; ++c) {
+    base[c] = r[c];
+    stdx::where(fromLeft, base[c]) = l[c];
+  }
+  BasicSolidWaves<V> w;
+  w.d = d;
+  w.rho = base[QRHO];
+  w.invRho = 1.0 / w.rho;
+  w.vn = base[QU + d];
+  for (int c = 0; c < 3; ++c) {
+    w.sn(c) = base[QSIG + c];
+    w.lam(c) = R.lam(c);
+    stdx::where(fromLeft, w.lam(c)) = L.lam(c);
+  }
+  for (int c = 0; c < 9; ++c) {
+    w.g.data()[c] = base[QG + c];
+    w.X.data()[c] = R.X.data()[c];
+    stdx::where(fromLeft, w.X.data()[c]) = L.X.data()[c];
+  }
+  V alpha[kNumWaves];
+  for (int c = 0; c < kNumWaves; ++c) alpha[c] = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    stdx::where(fromLeft && w.vn - w.lam(k) < 0.0, alpha[kWaveMinus + k]) = st.cL(k);
+    stdx::where(!fromLeft && w.vn + w.lam(k) > 0.0, alpha[kWavePlus + k]) = st.cR(k);
+  }
+  V dq[kNumPrim], f[kNumPrim];
+  synthesize(w, alpha, dq);
+  for (int c = 0; c < kNumPrim; ++c) f[c] = base[c] + dq[c];
+  // Step 4. The flux of eq. (93) in direction d at the face state.
+  const V rho = f[QRHO];
+  const V* v = f + QU;
+  const V* t = f + QSIG;
+  const V m = rho * v[d];
+  const V E = f[QE] + 0.5 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);  // eq. (99)
+  V out[kNumCons];
+  out[URHO] = m;
+  for (int c = 0; c < 3; ++c) out[UMX + c] = m * v[c] - t[c];
+  out[UENER] = m * E - (v[0] * t[0] + v[1] * t[1] + v[2] * t[2]);
+  const V* g = f + QG;  // g(μ, β) at g[3β + μ]
+  for (int beta = 0; beta < 3; ++beta)
+    for (int mu = 0; mu < 3; ++mu)
+      out[UG + tensorEntry(mu, beta)] = beta == d ? g[mu] * v[0] + g[3 + mu] * v[1] + g[6 + mu] * v[2] : V(0.0);
+  for (int c = 0; c < 9; ++c) out[UFP + c] = m * f[QFP + c];
+  out[URHOK] = m * f[QK];
+  for (int c = 0; c < kNumCons; ++c) out[c].copy_to(F[c] + i, stdx::element_aligned);
+}
+}  // namespace
+
 void SolidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
                            const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
                            const hydro::RowsOut<kNumCons>& F) const {
-  const int o = AWAVE + 12 * d;
-  for (int i = 0; i < n; ++i) {
-    // Step 1. Both sides: the traced states, linearized about their cells (eq. 139).
-    Real l[kNumPrim], r[kNumPrim];
-    for (int c = 0; c < kNumPrim; ++c) {
-      l[c] = qL[c][i];
-      r[c] = qR[c][i];
-    }
-    auto sideOf = [&](const Real* s, const hydro::RowsIn<kNumAux>& a) {
-      AcousticSide sd;
-      sd.rho = s[QRHO];
-      sd.v = loadVec3(s + QU);
-      sd.t = loadVec3(s + QSIG);
-      for (int k = 0; k < 3; ++k) sd.lam(k) = a[o + k][i];
-      for (int c = 0; c < 9; ++c) sd.X.data()[c] = a[o + 3 + c][i];
-      return sd;
-    };
-    const AcousticSide L = sideOf(l, aL), R = sideOf(r, aR);
-    // Step 2. The stick solution (eq. 132) and its wave amplitudes (eq. 140).
-    const StickStar st = stickStar(L, R);
-    // Step 3. The state at the face: the side the contact leaves behind (v*_d ≥ 0: the
-    // left), plus those of its acoustic waves that have crossed to the face's other side
-    // (left "−" waves of speed v_d − λ_k < 0, right "+" waves of speed v_d + λ_k > 0).
-    const bool fromLeft = st.v(d) >= 0;
-    const Real* base = fromLeft ? l : r;
-    const AcousticSide& S = fromLeft ? L : R;
-    const SolidWaves w = detail::wavesFrom(d, base[QRHO], base[QU + d], loadVec3(base + QSIG), loadMat3(base + QG),
-                                           S.lam, S.X);
-    Real alpha[kNumWaves] = {};
-    for (int k = 0; k < 3; ++k) {
-      if (fromLeft && w.vn - S.lam(k) < 0) alpha[kWaveMinus + k] = st.cL(k);
-      if (!fromLeft && w.vn + S.lam(k) > 0) alpha[kWavePlus + k] = st.cR(k);
-    }
-    Real dq[kNumPrim], f[kNumPrim];
-    synthesize(w, alpha, dq);
-    for (int c = 0; c < kNumPrim; ++c) f[c] = base[c] + dq[c];
-    // Step 4. The flux of eq. (93) in direction d at the face state.
-    const Real rho = f[QRHO];
-    const Vec3 v = loadVec3(f + QU), t = loadVec3(f + QSIG);
-    const Real vn = v(d);
-    const Real m = rho * vn;
-    const Real E = f[QE] + 0.5 * v.squaredNorm();  // eq. (99)
-    F[URHO][i] = m;
-    for (int c = 0; c < 3; ++c) F[UMX + c][i] = m * v(c) - t(c);
-    F[UENER][i] = m * E - v.dot(t);
-    const Mat3 g = loadMat3(f + QG);
-    const Vec3 gv = g * v;
-    for (int beta = 0; beta < 3; ++beta)
-      for (int mu = 0; mu < 3; ++mu) F[UG + tensorEntry(mu, beta)][i] = beta == d ? gv(mu) : 0;
-    for (int c = 0; c < 9; ++c) F[UFP + c][i] = m * f[QFP + c];
-    F[URHOK][i] = m * f[QK];
-  }
+  // Groups of faces in SIMD lanes, the rest one lane at a time (the same code).
+  constexpr int w = static_cast<int>(RealLanes::size());
+  int i = 0;
+  for (; i + w <= n; i += w) fluxLanes<RealLanes>(d, i, qL, aL, qR, aR, F);
+  for (; i < n; ++i) fluxLanes<stdx::fixed_size_simd<Real, 1>>(d, i, qL, aL, qR, aR, F);
 }
 
 }  // namespace cesf::solid

@@ -947,3 +947,80 @@ TEST_CASE("solid: the stress of states in SIMD lanes is the stress of each, bit 
   CHECK(refused > 20 * w);
 }
 
+TEST_CASE("solid: the face fluxes in SIMD lanes are those of one face at a time, and eq. (93) between equal states",
+          "[solid]") {
+  // SolidPhysics::fluxRow solves groups of faces in SIMD lanes and the rest of a row one
+  // lane at a time, with the same code. On random deformed, plastically strained, moving
+  // copper states on both sides (so that the contact moves either way and the acoustic
+  // waves cross the face or not), in every direction: a row's fluxes are, bit for bit,
+  // those of its faces one by one. Between two equal states the stick solution is the
+  // state itself (no wave has an amplitude), and the flux is eq. (93) at it: ρv_d,
+  // ρv v_d − σe_d, ρE v_d − v·σe_d, g v in column d of g, ρFᵖ v_d, ρκ v_d.
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, SolidOptions{});
+  const int w = static_cast<int>(materials::RealLanes::size());
+  const int n = 6 * w + 5;
+  std::mt19937 gen(31);
+  // (on the cold curve, 𝓔_t = 0: every state has real acoustic speeds)
+  auto randomState = [&] { return randomCopperState(*model, gen, {0.01, 0.2, 0.5, 0.3, 0.0}); };
+  for (int d = 0; d < 3; ++d) {
+    std::vector<Real> ql(kNumPrim * n), qr(kNumPrim * n), al(SolidPhysics::kNumAux * n), ar(SolidPhysics::kNumAux * n);
+    std::vector<Real> f1(kNumCons * n), f2(kNumCons * n);
+    std::vector<materials::SolidState> states(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const bool equal = i % 7 == 3;  // a face between equal states
+      const materials::SolidState sl = randomState(), sr = equal ? sl : randomState();
+      states[static_cast<std::size_t>(i)] = sl;
+      Real a[SolidPhysics::kNumAux], q[kNumPrim];
+      for (int side = 0; side < 2; ++side) {
+        const materials::SolidState& s = side == 0 ? sl : sr;
+        solidAux(*model, s, 3, a);
+        storePrimitive(s, model->stress(s).col(d), q);
+        std::vector<Real>& qs = side == 0 ? ql : qr;
+        std::vector<Real>& as = side == 0 ? al : ar;
+        for (int c = 0; c < kNumPrim; ++c) qs[c * n + i] = q[c];
+        for (int c = 0; c < SolidPhysics::kNumAux; ++c) as[c * n + i] = a[c];
+      }
+    }
+    auto fluxes = [&](int i0, int m, std::vector<Real>& f) {
+      hydro::RowsIn<kNumPrim> l, r;
+      hydro::RowsIn<SolidPhysics::kNumAux> la, ra;
+      hydro::RowsOut<kNumCons> F;
+      for (int c = 0; c < kNumPrim; ++c) {
+        l[c] = &ql[c * n + i0];
+        r[c] = &qr[c * n + i0];
+      }
+      for (int c = 0; c < SolidPhysics::kNumAux; ++c) {
+        la[c] = &al[c * n + i0];
+        ra[c] = &ar[c * n + i0];
+      }
+      for (int c = 0; c < kNumCons; ++c) F[c] = &f[c * n + i0];
+      phys.fluxRow(d, m, l, la, r, ra, F);
+    };
+    fluxes(0, n, f1);
+    for (int i = 0; i < n; ++i) fluxes(i, 1, f2);
+    int same = 0;
+    for (std::size_t m = 0; m < f1.size(); ++m) same += std::memcmp(&f1[m], &f2[m], sizeof(Real)) == 0;
+    CHECK(same == static_cast<int>(f1.size()));
+    for (int i = 3; i < n; i += 7) {  // eq. (93) at the state of a face between equal states
+      const materials::SolidState& s = states[static_cast<std::size_t>(i)];
+      const Vec3 sn = model->stress(s).col(d);
+      const Real vd = s.v(d), E = s.e + 0.5 * s.v.squaredNorm();
+      Real F[kNumCons] = {};
+      F[URHO] = s.rho * vd;
+      for (int c = 0; c < 3; ++c) F[UMX + c] = s.rho * s.v(c) * vd - sn(c);
+      F[UENER] = s.rho * E * vd - s.v.dot(sn);
+      for (int mu = 0; mu < 3; ++mu) F[UG + tensorEntry(mu, d)] = (s.g * s.v)(mu);
+      for (int c = 0; c < 9; ++c) F[UFP + c] = s.rho * s.Fp.data()[c] * vd;
+      F[URHOK] = s.rho * s.kappa * vd;
+      for (int c = 0; c < kNumCons; ++c) {
+        // Round-off of the products of the flux (a few ε of its largest terms: ρ|v|²,
+        // |σe_d|, |v||σe_d|, ρE|v|; the stress itself is the same function of the same state).
+        const Real scale = s.rho * (1 + s.v.squaredNorm()) + sn.norm() * (1 + s.v.norm()) + s.rho * std::fabs(E);
+        INFO("d = " << d << ", face " << i << ", component " << c);
+        CHECK(std::fabs(f1[c * n + i] - F[c]) <= 16 * std::numeric_limits<Real>::epsilon() * scale);
+      }
+    }
+  }
+}
+

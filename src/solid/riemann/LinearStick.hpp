@@ -39,7 +39,9 @@
 /// the acoustic branch: the plastic waves of the exact solution are not represented
 /// (see the tests against the exact uniaxial oracle).
 
-#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <cmath>
 
 #include "core/Error.hpp"
 #include "core/Real.hpp"
@@ -52,47 +54,115 @@ using materials::Vec3;
 
 /// One side of a solid face problem: its density, velocity and traction σ e_n on the
 /// face (global components, n the face normal), and the acoustic decomposition of
-/// eq. (139) for n at the state the linearization is made about.
-struct AcousticSide {
-  Real rho = 0;            ///< ρ [g/cc]
-  Vec3 v = Vec3::Zero();   ///< velocity [km/s]
-  Vec3 t = Vec3::Zero();   ///< traction σ e_n [GPa], tension positive
-  Vec3 lam = Vec3::Zero(); ///< λ_ac, the three acoustic speeds (all > 0) [km/s]
-  Mat3 X = Mat3::Identity(); ///< X_ac, orthonormal polarizations (columns)
+/// eq. (139) for n at the state the linearization is made about. T is Real, or SIMD
+/// lanes of Real (materials/Lanes.hpp) for several faces at once.
+template <class T>
+struct BasicAcousticSide {
+  using V3 = Eigen::Matrix<T, 3, 1>;
+  using M3 = Eigen::Matrix<T, 3, 3>;
+  T rho = 0.0;             ///< ρ [g/cc]
+  V3 v = V3::Zero();       ///< velocity [km/s]
+  V3 t = V3::Zero();       ///< traction σ e_n [GPa], tension positive
+  V3 lam = V3::Zero();     ///< λ_ac, the three acoustic speeds (all > 0) [km/s]
+  M3 X = M3::Identity();   ///< X_ac, orthonormal polarizations (columns)
 };
+using AcousticSide = BasicAcousticSide<Real>;
 
 /// The stuck interface state of two solid sides, with the wave amplitudes of eq. (140).
-struct StickStar {
-  Vec3 v = Vec3::Zero();   ///< v*, the common velocity
-  Vec3 t = Vec3::Zero();   ///< σ* e_n, the common traction
-  Vec3 cL = Vec3::Zero();  ///< amplitudes of the left side's "−" waves (columns 22–24 of eq. 138)
-  Vec3 cR = Vec3::Zero();  ///< amplitudes of the right side's "+" waves (columns 25–27)
+template <class T>
+struct BasicStickStar {
+  using V3 = Eigen::Matrix<T, 3, 1>;
+  V3 v = V3::Zero();   ///< v*, the common velocity
+  V3 t = V3::Zero();   ///< σ* e_n, the common traction
+  V3 cL = V3::Zero();  ///< amplitudes of the left side's "−" waves (columns 22–24 of eq. 138)
+  V3 cR = V3::Zero();  ///< amplitudes of the right side's "+" waves (columns 25–27)
 };
+using StickStar = BasicStickStar<Real>;
+
+// The sums and products below are written out, the same operations in the same order for
+// every T, so that a SIMD lane computes what the Real solver computes for its face.
 
 /// Z = ρ X_ac Λ_ac X_acᵀ, the acoustic impedance tensor of a side.
-inline Mat3 impedance(const AcousticSide& s) {
-  return s.rho * (s.X * s.lam.asDiagonal() * s.X.transpose());
+template <class T>
+Eigen::Matrix<T, 3, 3> impedance(const BasicAcousticSide<T>& s) {
+  Eigen::Matrix<T, 3, 3> Z;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i)
+      Z(i, j) = s.rho * (s.X(i, 0) * s.lam(0) * s.X(j, 0) + s.X(i, 1) * s.lam(1) * s.X(j, 1) +
+                         s.X(i, 2) * s.lam(2) * s.X(j, 2));
+  return Z;
 }
 
-/// The stick solution of the linearized solid–solid face problem (see the file comment).
-/// RunError when Z_L + Z_R is not positive definite (a side has lost hyperbolicity).
-inline StickStar stickStar(const AcousticSide& L, const AcousticSide& R) {
+/// A x.
+template <class T>
+Eigen::Matrix<T, 3, 1> timesVector(const Eigen::Matrix<T, 3, 3>& A, const Eigen::Matrix<T, 3, 1>& x) {
+  Eigen::Matrix<T, 3, 1> y;
+  for (int i = 0; i < 3; ++i) y(i) = A(i, 0) * x(0) + A(i, 1) * x(1) + A(i, 2) * x(2);
+  return y;
+}
+
+/// The solution of A x = b for symmetric A by its Cholesky factors A = L Lᵀ; `ok` false
+/// where a pivot is ≤ 0 (A not positive definite; x unspecified there).
+template <class T, class Mask>
+Eigen::Matrix<T, 3, 1> choleskySolve(const Eigen::Matrix<T, 3, 3>& A, const Eigen::Matrix<T, 3, 1>& b, Mask& ok) {
+  using std::sqrt;
+  const T p0 = A(0, 0);
+  const T l00 = sqrt(p0);
+  const T l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
+  const T p1 = A(1, 1) - l10 * l10;
+  const T l11 = sqrt(p1);
+  const T l21 = (A(2, 1) - l20 * l10) / l11;
+  const T p2 = A(2, 2) - l20 * l20 - l21 * l21;
+  const T l22 = sqrt(p2);
+  ok = !(p0 <= 0.0) && !(p1 <= 0.0) && !(p2 <= 0.0);
+  const T y0 = b(0) / l00;
+  const T y1 = (b(1) - l10 * y0) / l11;
+  const T y2 = (b(2) - l20 * y0 - l21 * y1) / l22;
+  Eigen::Matrix<T, 3, 1> x;
+  x(2) = y2 / l22;
+  x(1) = (y1 - l21 * x(2)) / l11;
+  x(0) = (y0 - l10 * x(1) - l20 * x(2)) / l00;
+  return x;
+}
+
+/// The stick solution of the linearized solid–solid face problem (see the file comment);
+/// `ok` false where Z_L + Z_R is not positive definite (a side has lost hyperbolicity;
+/// the solution unspecified there).
+template <class T, class Mask>
+BasicStickStar<T> stickStar(const BasicAcousticSide<T>& L, const BasicAcousticSide<T>& R, Mask& ok) {
+  using V3 = Eigen::Matrix<T, 3, 1>;
   // Step 1. The impedance tensors of the two sides.
-  const Mat3 ZL = impedance(L), ZR = impedance(R);
+  const Eigen::Matrix<T, 3, 3> ZL = impedance(L), ZR = impedance(R);
   // Step 2. The left velocity change from stick: (Z_L + Z_R) a_L = Δσ + Z_R Δv.
-  const Eigen::LLT<Mat3> llt(ZL + ZR);
-  if (llt.info() != Eigen::Success) [[unlikely]]
+  Eigen::Matrix<T, 3, 3> Z;
+  for (int c = 0; c < 9; ++c) Z.data()[c] = ZL.data()[c] + ZR.data()[c];
+  V3 dv, b;
+  for (int c = 0; c < 3; ++c) dv(c) = R.v(c) - L.v(c);
+  const V3 zdv = timesVector(ZR, dv);
+  for (int c = 0; c < 3; ++c) b(c) = (R.t(c) - L.t(c)) + zdv(c);
+  const V3 aL = choleskySolve(Z, b, ok);
+  V3 aR;
+  for (int c = 0; c < 3; ++c) aR(c) = dv(c) - aL(c);
+  // Step 3. The common state and the amplitudes c = Λ⁻¹ Xᵀ a of each side (eq. 141).
+  BasicStickStar<T> s;
+  const V3 za = timesVector(ZL, aL);
+  for (int c = 0; c < 3; ++c) {
+    s.v(c) = L.v(c) + aL(c);
+    s.t(c) = L.t(c) + za(c);
+    s.cL(c) = (L.X(0, c) * aL(0) + L.X(1, c) * aL(1) + L.X(2, c) * aL(2)) / L.lam(c);
+    s.cR(c) = (R.X(0, c) * aR(0) + R.X(1, c) * aR(1) + R.X(2, c) * aR(2)) / R.lam(c);
+  }
+  return s;
+}
+
+/// The stick solution of one face; RunError when Z_L + Z_R is not positive definite.
+inline StickStar stickStar(const AcousticSide& L, const AcousticSide& R) {
+  bool ok = true;
+  StickStar s = stickStar(L, R, ok);
+  if (!ok) [[unlikely]]
     throw RunError("solid stick Riemann solver: the sum of the impedances is not positive definite "
                    "(acoustic speeds left " +
                    materials::formatVec3(L.lam) + ", right " + materials::formatVec3(R.lam) + ")");
-  const Vec3 aL = llt.solve((R.t - L.t) + ZR * (R.v - L.v));
-  const Vec3 aR = (R.v - L.v) - aL;
-  // Step 3. The common state and the amplitudes c = Λ⁻¹ Xᵀ a of each side (eq. 141).
-  StickStar s;
-  s.v = L.v + aL;
-  s.t = L.t + ZL * aL;
-  s.cL = (L.X.transpose() * aL).cwiseQuotient(L.lam);
-  s.cR = (R.X.transpose() * aR).cwiseQuotient(R.lam);
   return s;
 }
 
