@@ -13,6 +13,7 @@
 /// cost and is kept as the independent evaluation of the tests (docs/materials.md).
 
 #include "core/Real.hpp"
+#include "materials/Lanes.hpp"
 #include "materials/Tensor.hpp"
 
 namespace cesf::materials {
@@ -27,6 +28,17 @@ struct AcousticModes {
 /// Eq. (139) for a symmetric 𝒜_nn at density ρ: eigenvalues ρλ², sorted by decreasing
 /// speed. Throws RunError when an eigenvalue is negative (loss of hyperbolicity).
 AcousticModes acousticModesFromTensor(const Mat3& Ann, Real rho);
+
+/// AcousticModes of several SIMD lanes (Lanes.hpp), one decomposition a lane.
+struct AcousticModesLanes {
+  Mat3Lanes A;
+  Vec3Lanes speeds;
+  Mat3Lanes vectors;
+};
+
+/// acousticModesFromTensor of the tensors of the lanes, bit for bit in each; `ok` gets
+/// the lanes where it would not throw (every eigenvalue ≥ 0 and finite).
+AcousticModesLanes acousticModesFromTensor(const Mat3Lanes& Ann, const RealLanes& rho, LaneMask& ok);
 
 /// The speeds of acousticModesFromTensor(Ann, rho) alone (no eigenvectors), bit for bit;
 /// for the time step. Throws as acousticModesFromTensor does.

@@ -12,16 +12,20 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 namespace cesf::materials {
 
-/// v + Σ_k d[k] ε_k: d carries the derivatives along N directions.
-template <int N>
+/// v + Σ_k d[k] ε_k: d carries the derivatives along N directions. S is the type of the
+/// value and of each derivative: double, or SIMD lanes of doubles (Lanes.hpp) to
+/// differentiate several states at once with the same operations.
+template <int N, class S = double>
 struct DualN {
-  double v = 0;
-  std::array<double, N> d{};
+  S v = 0.0;
+  std::array<S, N> d{};
   DualN() = default;
-  constexpr DualN(double value) : v(value) {}  // NOLINT: constants promote implicitly
+  constexpr DualN(const S& value) : v(value) {}  // NOLINT: constants promote implicitly
+  constexpr DualN(double value) requires(!std::is_same_v<S, double>) : v(value) {}  // NOLINT: as above
   DualN& operator+=(const DualN& b) {
     v += b.v;
     for (int k = 0; k < N; ++k) d[k] += b.d[k];
@@ -38,52 +42,56 @@ struct DualN {
     return *this;
   }
   DualN& operator/=(const DualN& b) {
-    const double iv = 1 / b.v;
+    const S iv = 1.0 / b.v;
     v *= iv;
     for (int k = 0; k < N; ++k) d[k] = (d[k] - v * b.d[k]) * iv;
     return *this;
   }
   /// a ↦ (f(a.v), f'(a.v) · a.d): the chain rule for a scalar function.
-  DualN chain(double f, double fp) const {
+  DualN chain(const S& f, const S& fp) const {
     DualN r(f);
     for (int k = 0; k < N; ++k) r.d[k] = fp * d[k];
     return r;
   }
 };
 
-template <int N> DualN<N> operator-(const DualN<N>& a) { return a.chain(-a.v, -1.0); }
-template <int N> DualN<N> operator+(DualN<N> a, const DualN<N>& b) { return a += b; }
-template <int N> DualN<N> operator-(DualN<N> a, const DualN<N>& b) { return a -= b; }
-template <int N> DualN<N> operator*(DualN<N> a, const DualN<N>& b) { return a *= b; }
-template <int N> DualN<N> operator/(DualN<N> a, const DualN<N>& b) { return a /= b; }
-template <int N> DualN<N> operator+(DualN<N> a, double b) { a.v += b; return a; }
-template <int N> DualN<N> operator+(double a, DualN<N> b) { b.v += a; return b; }
-template <int N> DualN<N> operator-(DualN<N> a, double b) { a.v -= b; return a; }
-template <int N> DualN<N> operator-(double a, const DualN<N>& b) { return b.chain(a - b.v, -1.0); }
-template <int N> DualN<N> operator*(const DualN<N>& a, double b) { return a.chain(a.v * b, b); }
-template <int N> DualN<N> operator*(double a, const DualN<N>& b) { return b.chain(a * b.v, a); }
-template <int N> DualN<N> operator/(const DualN<N>& a, double b) { return a.chain(a.v / b, 1 / b); }
-template <int N> DualN<N> operator/(double a, const DualN<N>& b) { const double q = a / b.v; return b.chain(q, -q / b.v); }
+// (The plain operand of a mixed operation is a value of S, S deduced from the dual one:
+// a double constant promotes to lanes.)
+template <int N, class S> using Plain = std::type_identity_t<S>;
+
+template <int N, class S> DualN<N, S> operator-(const DualN<N, S>& a) { return a.chain(-a.v, S(-1.0)); }
+template <int N, class S> DualN<N, S> operator+(DualN<N, S> a, const DualN<N, S>& b) { return a += b; }
+template <int N, class S> DualN<N, S> operator-(DualN<N, S> a, const DualN<N, S>& b) { return a -= b; }
+template <int N, class S> DualN<N, S> operator*(DualN<N, S> a, const DualN<N, S>& b) { return a *= b; }
+template <int N, class S> DualN<N, S> operator/(DualN<N, S> a, const DualN<N, S>& b) { return a /= b; }
+template <int N, class S> DualN<N, S> operator+(DualN<N, S> a, const Plain<N, S>& b) { a.v += b; return a; }
+template <int N, class S> DualN<N, S> operator+(const Plain<N, S>& a, DualN<N, S> b) { b.v += a; return b; }
+template <int N, class S> DualN<N, S> operator-(DualN<N, S> a, const Plain<N, S>& b) { a.v -= b; return a; }
+template <int N, class S> DualN<N, S> operator-(const Plain<N, S>& a, const DualN<N, S>& b) { return b.chain(a - b.v, S(-1.0)); }
+template <int N, class S> DualN<N, S> operator*(const DualN<N, S>& a, const Plain<N, S>& b) { return a.chain(a.v * b, b); }
+template <int N, class S> DualN<N, S> operator*(const Plain<N, S>& a, const DualN<N, S>& b) { return b.chain(a * b.v, a); }
+template <int N, class S> DualN<N, S> operator/(const DualN<N, S>& a, const Plain<N, S>& b) { return a.chain(a.v / b, 1.0 / b); }
+template <int N, class S> DualN<N, S> operator/(const Plain<N, S>& a, const DualN<N, S>& b) { const S q = a / b.v; return b.chain(q, -q / b.v); }
 template <int N> bool operator==(const DualN<N>& a, const DualN<N>& b) { return a.v == b.v && a.d == b.d; }
 template <int N> bool operator!=(const DualN<N>& a, const DualN<N>& b) { return !(a == b); }
 
 /// d exp(a) = exp(a) da.
-template <int N> DualN<N> exp(const DualN<N>& a) { const double e = std::exp(a.v); return a.chain(e, e); }
+template <int N, class S> DualN<N, S> exp(const DualN<N, S>& a) { using std::exp; const S e = exp(a.v); return a.chain(e, e); }
 /// d a^y = y a^(y−1) da (a > 0).
-template <int N> DualN<N> pow(const DualN<N>& a, double y) { const double p = std::pow(a.v, y); return a.chain(p, y * p / a.v); }
+template <int N, class S> DualN<N, S> pow(const DualN<N, S>& a, double y) { using std::pow; const S p = pow(a.v, S(y)); return a.chain(p, y * p / a.v); }
 /// d a^(1/3) = da / (3 a^(2/3)).
-template <int N> DualN<N> cbrt(const DualN<N>& a) { const double c = std::cbrt(a.v); return a.chain(c, 1 / (3 * c * c)); }
+template <int N, class S> DualN<N, S> cbrt(const DualN<N, S>& a) { using std::cbrt; const S c = cbrt(a.v); return a.chain(c, 1.0 / (3.0 * c * c)); }
 
 }  // namespace cesf::materials
 
 namespace Eigen {
 
-template <int N>
-struct NumTraits<cesf::materials::DualN<N>> : NumTraits<double> {
-  using Real = cesf::materials::DualN<N>;
-  using NonInteger = cesf::materials::DualN<N>;
-  using Nested = cesf::materials::DualN<N>;
-  using Literal = cesf::materials::DualN<N>;
+template <int N, class S>
+struct NumTraits<cesf::materials::DualN<N, S>> : NumTraits<double> {
+  using Real = cesf::materials::DualN<N, S>;
+  using NonInteger = cesf::materials::DualN<N, S>;
+  using Nested = cesf::materials::DualN<N, S>;
+  using Literal = cesf::materials::DualN<N, S>;
   enum {
     IsComplex = 0,
     IsInteger = 0,
@@ -95,13 +103,13 @@ struct NumTraits<cesf::materials::DualN<N>> : NumTraits<double> {
   };
 };
 
-template <int N, typename BinaryOp>
-struct ScalarBinaryOpTraits<cesf::materials::DualN<N>, double, BinaryOp> {
-  using ReturnType = cesf::materials::DualN<N>;
+template <int N, class S, typename BinaryOp>
+struct ScalarBinaryOpTraits<cesf::materials::DualN<N, S>, double, BinaryOp> {
+  using ReturnType = cesf::materials::DualN<N, S>;
 };
-template <int N, typename BinaryOp>
-struct ScalarBinaryOpTraits<double, cesf::materials::DualN<N>, BinaryOp> {
-  using ReturnType = cesf::materials::DualN<N>;
+template <int N, class S, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, cesf::materials::DualN<N, S>, BinaryOp> {
+  using ReturnType = cesf::materials::DualN<N, S>;
 };
 
 }  // namespace Eigen

@@ -187,12 +187,19 @@ Mat3 ElasticPlasticSolid::stress(const SolidState& s) const {
   return kernels::stressFrom(ev, Et);
 }
 
-// stress() lane by lane: checkSolidState's conditions as a mask, then the same kernels.
-Mat3Lanes ElasticPlasticSolid::stress(const SolidStateLanes& s, LaneMask& valid) const {
+namespace {
+/// checkSolidState's conditions on the states of the lanes: the lanes where it would not throw.
+LaneMask checkedLanes(const SolidStateLanes& s) {
   LaneMask finite = stdx::isfinite(s.rho) && stdx::isfinite(s.e) && stdx::isfinite(s.kappa);
   for (int c = 0; c < 3; ++c) finite = finite && stdx::isfinite(s.v(c));
   for (int c = 0; c < 9; ++c) finite = finite && stdx::isfinite(s.g.data()[c]) && stdx::isfinite(s.Fp.data()[c]);
-  valid = finite && s.rho > 0.0 && s.g.determinant() > 0.0 && s.Fp.determinant() > 0.0;
+  return finite && s.rho > 0.0 && s.g.determinant() > 0.0 && s.Fp.determinant() > 0.0;
+}
+}  // namespace
+
+// stress() lane by lane: checkSolidState's conditions as a mask, then the same kernels.
+Mat3Lanes ElasticPlasticSolid::stress(const SolidStateLanes& s, LaneMask& valid) const {
+  valid = checkedLanes(s);
   const kernels::ElasticEval<RealLanes> ev = kernels::evaluateElastic(p_, kernels::elasticDeformation(s.g, s.Fp));
   return kernels::stressFrom(ev, kernels::thermalPart(p_, ev, s.e, s.kappa));  // eqs. (101), (121)
 }
@@ -203,6 +210,18 @@ ElasticResponse::ElasticResponse(const ElasticPlasticSolid& m, const SolidState&
   Fe_ = ElasticPlasticSolid::elasticDeformation(s.g, s.Fp);
   const kernels::ElasticEval<Real> ev = kernels::evaluateElastic(p_, Fe_);
   const Real Et = thermalPart(p_, ev, s);  // eq. (121)
+  sigma_ = kernels::stressFrom(ev, Et);
+  A_ = Et / kernels::thermalFactor(p_, ev.gamma);
+  rho_ = p_.rho0 * s.g.determinant() * s.Fp.determinant();
+}
+
+// ElasticResponse lane by lane.
+ElasticResponseLanes::ElasticResponseLanes(const ElasticPlasticSolid& m, const SolidStateLanes& s, LaneMask& valid)
+    : p_(m.params()) {
+  valid = checkedLanes(s);
+  Fe_ = kernels::elasticDeformation(s.g, s.Fp);
+  const kernels::ElasticEval<RealLanes> ev = kernels::evaluateElastic(p_, Fe_);
+  const RealLanes Et = kernels::thermalPart(p_, ev, s.e, s.kappa);  // eq. (121)
   sigma_ = kernels::stressFrom(ev, Et);
   A_ = Et / kernels::thermalFactor(p_, ev.gamma);
   rho_ = p_.rho0 * s.g.determinant() * s.Fp.determinant();

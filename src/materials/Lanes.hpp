@@ -27,6 +27,23 @@ using LaneMask = RealLanes::mask_type;
 using Vec3Lanes = Eigen::Matrix<RealLanes, 3, 1>;
 using Mat3Lanes = Eigen::Matrix<RealLanes, 3, 3>;
 
+/// Lane by lane a where m, else b; for Real and bool the plain choice, so that a kernel
+/// written once with masks runs on one state or on lanes.
+inline Real select(bool m, Real a, Real b) { return m ? a : b; }
+template <class Abi>
+stdx::simd<Real, Abi> select(const stdx::simd_mask<Real, Abi>& m, const stdx::simd<Real, Abi>& a,
+                             const stdx::simd<Real, Abi>& b) {
+  stdx::simd<Real, Abi> r = b;
+  stdx::where(m, r) = a;
+  return r;
+}
+/// Whether m holds in some lane (for bool: m).
+inline bool anyOf(bool m) { return m; }
+template <class Abi>
+bool anyOf(const stdx::simd_mask<Real, Abi>& m) {
+  return stdx::any_of(m);
+}
+
 }  // namespace cesf::materials
 
 namespace Eigen {

@@ -31,8 +31,8 @@ std::experimental::simd<double, Abi> cbrtT(const std::experimental::simd<double,
 /// Complex cube root (principal branch; the argument is near the positive real axis).
 inline std::complex<double> cbrtT(const std::complex<double>& z) { return std::pow(z, 1.0 / 3.0); }
 /// Dual cube root (the derivative of the real one).
-template <int N>
-DualN<N> cbrtT(const DualN<N>& z) { return cbrt(z); }
+template <int N, class S>
+DualN<N, S> cbrtT(const DualN<N, S>& z) { return cbrt(z); }
 
 /// r_K of eq. (110) at x = (ρ₀/ρ)^(1/3).
 template <class T>
@@ -232,8 +232,8 @@ Eigen::Matrix<T, 3, 3> stressFrom(const ElasticEval<T>& ev, const T& Et) {
 /// Cauchy stress at fixed entropy: the thermal energy is 𝓔_t = A · exp[(γ₀ − γ)/q] with
 /// the entropy amplitude A = C_V T₀ (exp[(S − S₀)/C_V] − 1) held fixed (eq. 111), so the
 /// thermal pressure is ρ γ 𝓔_t (Mie–Grüneisen).
-template <class T>
-Eigen::Matrix<T, 3, 3> stressAtEntropy(const SolidParams& p, const Eigen::Matrix<T, 3, 3>& Fe, double A) {
+template <class T, class Amplitude>
+Eigen::Matrix<T, 3, 3> stressAtEntropy(const SolidParams& p, const Eigen::Matrix<T, 3, 3>& Fe, const Amplitude& A) {
   const ElasticEval<T> ev = evaluateElastic(p, Fe);
   const T Pt = ev.rho * ev.gamma * (A * thermalFactor(p, ev.gamma));  // −2ρ I₃ ∂𝓔_t/∂I₃ = ρ γ 𝓔_t (eqs. 111, 112)
   Eigen::Matrix<T, 3, 3> s = ev.sigmaS;

@@ -41,7 +41,7 @@ void solidAux(const materials::ElasticPlasticSolid& m, const materials::SolidSta
   const materials::ElasticResponse r(m, s);
   const Mat3& sig = r.stress();  // eq. (101)
   storeMat3(sig, a + ASIG * stride, stride);
-  a[APRES * stride] = -sig.trace() / 3;
+  a[APRES * stride] = -(sig(0, 0) + sig(1, 1) + sig(2, 2)) / 3;  // (summed as primitiveLanes sums it)
   for (int d = 0; d < 3; ++d) {
     const int o = AWAVE + 12 * d;
     if (d >= dims) {  // a direction without cells: no waves are needed
@@ -213,13 +213,10 @@ using materials::Mat3Lanes;
 using materials::RealLanes;
 namespace stdx = materials::stdx;
 
-/// correctableState and the model's stress of the conserved states in the lanes: the
-/// lanes where both take the state (the others' s and σ unspecified).
-LaneMask stressOfConservedLanes(const materials::ElasticPlasticSolid& m, const RealLanes* U,
-                                materials::SolidStateLanes& s, Mat3Lanes& sigma) {
-  // detail::stateFromConserved, lane by lane.
+/// detail::stateFromConserved of the conserved states U in the lanes: the lanes where
+/// ρ > 0 and finite (the others' s unspecified).
+LaneMask stateFromConservedLanes(const RealLanes* U, materials::SolidStateLanes& s) {
   s.rho = U[URHO];
-  LaneMask ok = s.rho > 0.0 && stdx::isfinite(s.rho);
   const RealLanes inv = 1.0 / s.rho;
   for (int c = 0; c < 3; ++c) s.v(c) = U[UMX + c] * inv;
   s.e = U[UENER] * inv - 0.5 * (s.v(0) * s.v(0) + s.v(1) * s.v(1) + s.v(2) * s.v(2));  // eq. (99)
@@ -228,6 +225,27 @@ LaneMask stressOfConservedLanes(const materials::ElasticPlasticSolid& m, const R
     s.Fp.data()[c] = U[UFP + c] * inv;
   }
   s.kappa = U[URHOK] * inv;
+  return s.rho > 0.0 && stdx::isfinite(s.rho);
+}
+
+/// storePrimitive of the states s with the tractions sn, in the lanes.
+void storePrimitiveLanes(const materials::SolidStateLanes& s, const RealLanes sn[3], RealLanes* q) {
+  q[QRHO] = s.rho;
+  for (int c = 0; c < 3; ++c) q[QU + c] = s.v(c);
+  q[QE] = s.e;
+  for (int c = 0; c < 9; ++c) {
+    q[QG + c] = s.g.data()[c];
+    q[QFP + c] = s.Fp.data()[c];
+  }
+  q[QK] = s.kappa;
+  for (int c = 0; c < 3; ++c) q[QSIG + c] = sn[c];
+}
+
+/// correctableState and the model's stress of the conserved states in the lanes: the
+/// lanes where both take the state (the others' s and σ unspecified).
+LaneMask stressOfConservedLanes(const materials::ElasticPlasticSolid& m, const RealLanes* U,
+                                materials::SolidStateLanes& s, Mat3Lanes& sigma) {
+  LaneMask ok = stateFromConservedLanes(U, s);
   // correctableState's conditions, then the model's (stress() would throw).
   ok = ok && stdx::isfinite(s.e) && s.g.determinant() > 0.0 && s.Fp.determinant() > 0.0;
   LaneMask valid;
@@ -269,6 +287,63 @@ void SolidPhysics::tracedTractionRow(int d, int n, const hydro::RowsIn<kNumPrim>
   }
 }
 
+bool SolidPhysics::primitiveLanes(const Real* u, std::ptrdiff_t su, Real* q, std::ptrdiff_t sq, Real* a,
+                                  std::ptrdiff_t sa, int dims, const unsigned* waves) const {
+  constexpr int w = static_cast<int>(RealLanes::size());
+  // Step 1. The states (detail::stateFromConserved), and the checks of primitives() and
+  // of the model (ElasticResponse's); a cell that fails one is left to the one-by-one path,
+  // which diagnoses it.
+  RealLanes U[kNumCons];
+  for (int c = 0; c < kNumCons; ++c) U[c].copy_from(u + c * su, stdx::element_aligned);
+  materials::SolidStateLanes s;
+  LaneMask ok = stateFromConservedLanes(U, s);
+  ok = ok && s.g.determinant() > 0.0 && stdx::isfinite(s.e);
+  LaneMask valid;
+  const materials::ElasticResponseLanes r(*model_, s, valid);
+  if (!stdx::all_of(ok && valid)) return false;
+  // Step 2. The acoustic decompositions (eq. 139) of the directions each cell needs
+  // (solidAux), in lanes.
+  Real speeds[3][3][w], vectors[3][9][w], ks[3][w];  // [direction][component][lane]
+  for (int d = 0; d < 3; ++d) {
+    bool any = false;
+    for (int l = 0; l < w; ++l) any = any || (d < dims && (waves[l] & (1u << d)));
+    if (!any) continue;
+    Vec3 n = Vec3::Zero();
+    n(d) = 1;
+    LaneMask decomposed;
+    const materials::AcousticModesLanes md = materials::acousticModesFromTensor(r.acousticTensor(n), r.density(),
+                                                                              decomposed);
+    const RealLanes k = s.rho * md.speeds(0) * md.speeds(0);
+    for (int l = 0; l < w; ++l) {
+      if (!(waves[l] & (1u << d))) continue;
+      if (!(decomposed[l] && md.speeds(2)[l] > 0)) return false;
+      for (int c = 0; c < 3; ++c) speeds[d][c][l] = md.speeds(c)[l];
+      for (int c = 0; c < 9; ++c) vectors[d][c][l] = md.vectors.data()[c][l];
+      ks[d][l] = k[l];
+    }
+  }
+  // Step 3. Store aux and q as solidAux and storePrimitive do.
+  const Mat3Lanes& sig = r.stress();
+  for (int c = 0; c < 9; ++c) sig.data()[c].copy_to(a + (ASIG + c) * sa, stdx::element_aligned);
+  const RealLanes p = -(sig(0, 0) + sig(1, 1) + sig(2, 2)) / 3.0;
+  p.copy_to(a + APRES * sa, stdx::element_aligned);
+  for (int d = 0; d < 3; ++d) {
+    const int o = AWAVE + 12 * d;
+    for (int l = 0; l < w; ++l) {
+      const bool has = d < dims && (waves[l] & (1u << d));
+      const Real none = d >= dims ? 0.0 : std::numeric_limits<Real>::quiet_NaN();
+      a[(AKS + d) * sa + l] = has ? ks[d][l] : none;
+      for (int c = 0; c < 3; ++c) a[(o + c) * sa + l] = has ? speeds[d][c][l] : none;
+      for (int c = 0; c < 9; ++c) a[(o + 3 + c) * sa + l] = has ? vectors[d][c][l] : none;
+    }
+  }
+  RealLanes out[kNumPrim];
+  const RealLanes sx[3] = {sig(0, 0), sig(1, 0), sig(2, 0)};  // σ e_0 (QSIG of a cell)
+  storePrimitiveLanes(s, sx, out);
+  for (int c = 0; c < kNumPrim; ++c) out[c].copy_to(q + c * sq, stdx::element_aligned);
+  return true;
+}
+
 void SolidPhysics::correctLanes(int d, int i, const hydro::RowsIn<kNumPrim>& q, const Real* const* t,
                                 const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
   // Step 1. U of the traced states plus the transverse increments (eqs. 56, 58).
@@ -297,15 +372,7 @@ void SolidPhysics::correctLanes(int d, int i, const hydro::RowsIn<kNumPrim>& q, 
   // (detail::admissiblePrimitive: the sum of the components finite, ρ > 0, det g > 0 and
   // det Fᵖ > 0, which the g and Fᵖ of Step 2 already passed), else the traced states.
   RealLanes out[kNumPrim];
-  out[QRHO] = s.rho;
-  for (int c = 0; c < 3; ++c) out[QU + c] = s.v(c);
-  out[QE] = s.e;
-  for (int c = 0; c < 9; ++c) {
-    out[QG + c] = s.g.data()[c];
-    out[QFP + c] = s.Fp.data()[c];
-  }
-  out[QK] = s.kappa;
-  for (int c = 0; c < 3; ++c) out[QSIG + c] = sn[c];
+  storePrimitiveLanes(s, sn, out);
   RealLanes sum = 0.0;
   for (int c = 0; c < kNumPrim; ++c) sum += out[c];
   ok = ok && stdx::isfinite(sum);

@@ -237,6 +237,14 @@ class SolidPhysics {
   /// correctRow's loop, with t null (tracedTraction computed per state) or given.
   void correctRows(int d, int n, const hydro::RowsIn<kNumPrim>& q, const Real* const* t,
                    const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const;
+  /// primitives() of |materials::RealLanes| cells of a row, one in each SIMD lane: their
+  /// conserved vectors at u (component c of cell l at u[c·su + l]), primitives into q and
+  /// aux into a (the same layout, strides sq, sa), the directions < dims whose bit is set
+  /// in waves[l] decomposed; bit for bit the one-by-one path. False (some outputs written)
+  /// when a cell is one that path must diagnose: an invalid state, a model that refuses
+  /// it, a tensor that is not positive definite.
+  bool primitiveLanes(const Real* u, std::ptrdiff_t su, Real* q, std::ptrdiff_t sq, Real* a, std::ptrdiff_t sa,
+                      int dims, const unsigned* waves) const;
   /// correctRows on the faces i .. i + |materials::RealLanes| − 1, one state in each SIMD
   /// lane: the same operations on the same values (bit for bit the loop), the refusals as
   /// masks (the model's through ElasticPlasticSolid::stress of lanes).

@@ -182,7 +182,15 @@ template <int D>
 void SolidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a,
                               const std::array<Box<D>, D>& waveBoxes) const {
   const materials::ElasticPlasticSolid& m = *model_;
-  forEachCell(cells, [&](int i, int j, int k) {
+  auto waveBits = [&](int i, int j, int k) {
+    const IntVect<D> p = IntVect<D>::fromIJK(i, j, k);
+    unsigned waves = 0;
+    for (int d = 0; d < D; ++d)
+      if (waveBoxes[d].contains(p)) waves |= 1u << d;
+    return waves;
+  };
+  // One cell (and the diagnosis of one the lanes leave).
+  auto cell = [&](int i, int j, int k) {
     bool ok;
     const materials::SolidState s = detail::stateOf(U, i, j, k, ok);
     if (!ok || !(s.g.determinant() > 0) || !std::isfinite(s.e)) {
@@ -193,18 +201,30 @@ void SolidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a,
     }
     Real* ac = &a(i, j, k, 0);
     try {
-      const IntVect<D> p = IntVect<D>::fromIJK(i, j, k);
-      unsigned waves = 0;
-      for (int d = 0; d < D; ++d)
-        if (waveBoxes[d].contains(p)) waves |= 1u << d;
-      solidAux(m, s, D, ac, a.sn, waves);
+      solidAux(m, s, D, ac, a.sn, waveBits(i, j, k));
     } catch (const RunError& e) {
       throw RunError(fmt::format("solid: cell ({}, {}, {}) with {}: {}", i, j, k, detail::describe(s), e.what()),
                      cellSite("solid", i, j, k, detail::describe(s)));
     }
     Real* qc = &q(i, j, k, 0);
     storePrimitive(s, loadVec3(ac + ASIG * a.sn, a.sn), qc, q.sn);
-  });
+  };
+  // Row by row: groups of cells in SIMD lanes (primitiveLanes, bit for bit the cell's
+  // path), the rest and any group with a cell to diagnose one by one.
+  constexpr int w = static_cast<int>(materials::RealLanes::size());
+  int lo[3], hi[3];
+  boxBounds3(cells, lo, hi);
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      int i = lo[0];
+      for (; i + w - 1 <= hi[0]; i += w) {
+        unsigned waves[w];
+        for (int l = 0; l < w; ++l) waves[l] = waveBits(i + l, j, k);
+        if (!primitiveLanes(&U(i, j, k, 0), U.sn, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn, D, waves))
+          for (int l = 0; l < w; ++l) cell(i + l, j, k);
+      }
+      for (; i <= hi[0]; ++i) cell(i, j, k);
+    }
 }
 
 template <int D>

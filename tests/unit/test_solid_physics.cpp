@@ -20,6 +20,7 @@
 #include "hydro/LevelIntegrator.hpp"
 #include "materials/Presets.hpp"
 #include "solid/SolidPhysics.hpp"
+#include "solid/SolidPhysicsImpl.hpp"
 #include "solid_test_helpers.hpp"
 
 using namespace cesf;
@@ -1024,3 +1025,55 @@ TEST_CASE("solid: the face fluxes in SIMD lanes are those of one face at a time,
   }
 }
 
+TEST_CASE("solid: the primitives in SIMD lanes are those of each cell, bit for bit, and a bad cell is named",
+          "[solid]") {
+  // SolidPhysics::primitives takes the cells of a row in groups of |RealLanes|
+  // (primitiveLanes) and the rest one by one. On a 3D box of random copper states whose
+  // rows are no multiple of the lanes, with the decompositions of directions 1 and 2 on
+  // part of the box only (waveBoxes; one boundary cuts a group), every value of q and aux
+  // is, bit for bit, that of solidAux and storePrimitive of the cell's state (NaN where a
+  // direction is skipped). A cell with det g < 0 inside a group stops with a RunError
+  // that names the cell.
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, SolidOptions{});
+  const int w = static_cast<int>(materials::RealLanes::size());
+  const Box<3> cells(IntVect<3>{0, 0, 0}, IntVect<3>{2 * w + 2, 2, 1});
+  FArray<3> U(cells, kNumCons), q(cells, kNumPrim), a(cells, SolidPhysics::kNumAux);
+  std::mt19937 gen(41);
+  const View Uv = U.view();
+  forEachCell(cells, [&](int i, int j, int k) {
+    const materials::SolidState s = randomCopperState(*model, gen, {0.02, 0.2, 1.0, 0.3, 0.05});
+    Real qc[kNumPrim], uc[kNumCons];
+    storePrimitive(s, Vec3::Zero(), qc);
+    phys.primToCons(qc, uc);
+    for (int c = 0; c < kNumCons; ++c) Uv(i, j, k, c) = uc[c];
+  });
+  const std::array<Box<3>, 3> waveBoxes = {cells, Box<3>(IntVect<3>{0, 1, 0}, IntVect<3>{2 * w + 2, 2, 1}),
+                                           Box<3>(IntVect<3>{3, 0, 0}, IntVect<3>{w + 1, 2, 1})};
+  phys.primitives<3>(cells, U.constView(), q.view(), a.view(), waveBoxes);
+  long same = 0, values = 0, nan = 0;
+  const View qv = q.view(), av = a.view();
+  forEachCell(cells, [&](int i, int j, int k) {
+    bool ok;
+    const materials::SolidState s = detail::stateFromConserved(&Uv(i, j, k, 0), Uv.sn, ok);
+    REQUIRE(ok);
+    unsigned waves = 0;
+    for (int d = 0; d < 3; ++d)
+      if (waveBoxes[d].contains(IntVect<3>{i, j, k})) waves |= 1u << d;
+    Real ar[SolidPhysics::kNumAux], qr[kNumPrim];
+    solidAux(*model, s, 3, ar, 1, waves);
+    storePrimitive(s, loadVec3(ar + ASIG), qr);
+    for (int c = 0; c < kNumPrim; ++c, ++values) same += std::memcmp(&qv(i, j, k, c), &qr[c], sizeof(Real)) == 0;
+    for (int c = 0; c < SolidPhysics::kNumAux; ++c, ++values) {
+      same += std::memcmp(&av(i, j, k, c), &ar[c], sizeof(Real)) == 0;
+      nan += std::isnan(ar[c]);
+    }
+  });
+  CHECK(same == values);
+  CHECK(nan > 0);  // the skipped decompositions are among them
+  // det g < 0 in the cell (w + 1, 1, 1), in the second group of its row.
+  for (int c = 0; c < 3; ++c) Uv(w + 1, 1, 1, UG + c) *= -1;
+  const std::string where = "cell (" + std::to_string(w + 1) + ", 1, 1)";
+  CHECK_THROWS_WITH(phys.primitives<3>(cells, U.constView(), q.view(), a.view(), waveBoxes),
+                    Catch::Contains(where));
+}
