@@ -1,9 +1,11 @@
 // One unsplit CTU step of the solid phase on one core (§4.2 with the solid's equations):
 // a 3D periodic copper level of 32³ cells in one box with a small oblique longitudinal
 // wave (elastic), characteristic PLM and the stick Riemann solver; reported as
-// cell-updates per second with the seconds per step of each part (hydro::StepTimers).
+// cell-updates per second with the seconds per step of each part (hydro::StepTimers), and
+// the seconds of the stable time step a run computes before each step (s_time_step).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -60,6 +62,13 @@ void BM_SolidStep3D(benchmark::State& state) {
   for (auto _ : state) integ.advance(U, dt);
   // Where a step's time goes: seconds per step in each part (StepTimers).
   bench::stepCounters(state, integ.timers(), static_cast<double>(layout.numCells()));
+  // And the time step a run computes before each step (the stable Δt: every cell's
+  // acoustic speeds, eq. 139), outside the timed steps: seconds per call, three calls.
+  const auto t0 = std::chrono::steady_clock::now();
+  Real sink = 0;
+  for (int r = 0; r < 3; ++r) sink += integ.stableDt(U, 0.5);
+  benchmark::DoNotOptimize(sink);
+  state.counters["s_time_step"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 3;
 }
 
 }  // namespace

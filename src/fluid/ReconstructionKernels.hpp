@@ -12,11 +12,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <experimental/simd>
 
 #include "core/Real.hpp"
 #include "fluid/FluidVars.hpp"
 
 namespace cesf::fluid::recon {
+
+namespace stdx = std::experimental;
 
 /// Branch-free max and min (plain selects; std::min/max return references and block
 /// the if-conversion).
@@ -55,12 +58,31 @@ inline Real vanLeer(Real dl, Real dr) {
   const Real s = std::copysign(Real(1), dc);
   return s * vmax(Real(0), vmin(std::fabs(dc), 2 * vmin(s * dl, s * dr)));
 }
+/// vanLeer lane by lane (SIMD lanes of Real: the same operations in each lane).
+template <class Abi>
+stdx::simd<Real, Abi> vanLeer(const stdx::simd<Real, Abi>& dl, const stdx::simd<Real, Abi>& dr) {
+  using V = stdx::simd<Real, Abi>;
+  auto vmaxL = [](const V& a, const V& b) { V r = b; stdx::where(a > b, r) = a; return r; };
+  auto vminL = [](const V& a, const V& b) { V r = b; stdx::where(a < b, r) = a; return r; };
+  const V dc = Real(0.5) * (dl + dr);
+  const V s = stdx::copysign(V(Real(1)), dc);
+  return s * vmaxL(V(Real(0)), vminL(stdx::abs(dc), 2 * vminL(s * dl, s * dr)));
+}
 
 /// The minmod slope of the one-sided differences: the one of smaller magnitude, and 0
 /// where dl dr <= 0. The least compressive of the TVD slopes (half of vanLeer's bound).
 inline Real minmod(Real dl, Real dr) {
   const Real s = std::copysign(Real(1), dl);
   return s * vmax(Real(0), vmin(s * dl, s * dr));
+}
+/// minmod lane by lane.
+template <class Abi>
+stdx::simd<Real, Abi> minmod(const stdx::simd<Real, Abi>& dl, const stdx::simd<Real, Abi>& dr) {
+  using V = stdx::simd<Real, Abi>;
+  auto vmaxL = [](const V& a, const V& b) { V r = b; stdx::where(a > b, r) = a; return r; };
+  auto vminL = [](const V& a, const V& b) { V r = b; stdx::where(a < b, r) = a; return r; };
+  const V s = stdx::copysign(V(Real(1)), dl);
+  return s * vmaxL(V(Real(0)), vminL(s * dl, s * dr));
 }
 
 /// s[i] = chi[i] * vanLeer(q0[i] − ql[i], qh[i] − q0[i]) for i in [0, n): the limited

@@ -169,6 +169,19 @@ AcousticModesLanes acousticModesFromTensor(const Mat3Lanes& Ann, const RealLanes
   return m;
 }
 
+Vec3Lanes acousticSpeedsFromTensor(const Mat3Lanes& Ann, const RealLanes& rho, LaneMask& ok) {
+  const Mat3Lanes A = symmetricPart(Ann);
+  RealLanes lam[3];
+  symmetricEigen<RealLanes>(A, lam, nullptr);
+  Vec3Lanes speeds;
+  ok = LaneMask(true);
+  for (int k = 0; k < 3; ++k) {
+    ok = ok && lam[k] >= 0.0 && stdx::isfinite(lam[k]);  // acousticSpeed's test
+    speeds(k) = stdx::sqrt(lam[k] / rho);
+  }
+  return speeds;
+}
+
 // eq. (139), eigenvalues only: the rotations are those of the full decomposition (the
 // eigenvectors are accumulated beside them, never fed back), so the speeds are
 // acousticModesFromTensor's bit for bit (tested) at a fraction of its cost.

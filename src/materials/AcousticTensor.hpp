@@ -44,6 +44,10 @@ AcousticModesLanes acousticModesFromTensor(const Mat3Lanes& Ann, const RealLanes
 /// for the time step. Throws as acousticModesFromTensor does.
 Vec3 acousticSpeedsFromTensor(const Mat3& Ann, Real rho);
 
+/// acousticSpeedsFromTensor of the tensors of the lanes, bit for bit in each; `ok` as
+/// for the modes of lanes.
+Vec3Lanes acousticSpeedsFromTensor(const Mat3Lanes& Ann, const RealLanes& rho, LaneMask& ok);
+
 /// The full tensor (𝒜_μβ)_ak of eq. (135), stored as A[μ][β](a, k).
 struct AcousticTensorField {
   Mat3 A[3][3];  ///< A[μ][β] = 𝒜_μβ

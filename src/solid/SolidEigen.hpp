@@ -84,6 +84,28 @@ struct BasicSolidWaves {
 };
 using SolidWaves = BasicSolidWaves<Real>;
 
+/// The waves of direction d from a state's ρ, v_d, σe_d (sn), g (by columns) and its
+/// acoustic decomposition (speeds lam, polarizations X by columns), as arrays of T.
+template <class T>
+BasicSolidWaves<T> wavesFromArrays(int d, const T& rho, const T& vn, const T sn[3], const T g[9], const T lam[3],
+                                   const T X[9]) {
+  BasicSolidWaves<T> w;
+  w.d = d;
+  w.rho = rho;
+  w.invRho = 1.0 / rho;
+  w.vn = vn;
+  for (int c = 0; c < 3; ++c) {
+    w.sn(c) = sn[c];
+    w.lam(c) = lam[c];
+    w.invLam(c) = 1.0 / lam[c];
+  }
+  for (int c = 0; c < 9; ++c) {
+    w.g.data()[c] = g[c];
+    w.X.data()[c] = X[c];
+  }
+  return w;
+}
+
 /// The cell's SolidWaves for direction d from its density, velocity, g, traction σ e_d
 /// and the acoustic decomposition `modes` of 𝒜_nn, n = e_d (eq. 139). RunError naming
 /// the values when ρ ≤ 0, a speed is not > 0 (𝒜_nn not positive definite: no wave
@@ -96,7 +118,8 @@ SolidWaves makeWaves(const materials::SolidModel& model, const materials::SolidS
 
 /// The 27 eigenvalues of A (eq. 134) in the column order of eq. (138): 21 × v_n, then
 /// v_n − λ_ac,k, then v_n + λ_ac,k.
-inline void eigenvalues(const SolidWaves& w, Real lambda[kNumWaves]) {
+template <class T>
+void eigenvalues(const BasicSolidWaves<T>& w, T lambda[kNumWaves]) {
   for (int j = 0; j < kNumZeroWaves; ++j) lambda[j] = w.vn;
   for (int k = 0; k < 3; ++k) {
     lambda[kWaveMinus + k] = w.vn - w.lam(k);
@@ -119,26 +142,27 @@ inline void eigenvalues(const SolidWaves& w, Real lambda[kNumWaves]) {
 /// and g e_n of (138) give
 ///   α_ρ = dρ + ρ n·u,   α_𝓔 = d𝓔 − (σe_n)·u/ρ,   α_{g e_n} = d(g e_n) + g u,
 /// and α = dq for the other g columns, Fᵖ and κ (rows that the acoustic columns leave 0).
-inline void amplitudes(const SolidWaves& w, const Real dq[kNumPrim], Real alpha[kNumWaves]) {
+template <class T>
+void amplitudes(const BasicSolidWaves<T>& w, const T dq[kNumPrim], T alpha[kNumWaves]) {
   // Step 1. s = Λ⁻² Xᵀ d(σe_n)/ρ and t = Λ⁻¹ Xᵀ dv (rows v, σe_n of eq. 138).
-  Real s[3], t[3];
+  T s[3], t[3];
   for (int k = 0; k < 3; ++k) {
-    const Real y = w.X(0, k) * dq[QSIG] + w.X(1, k) * dq[QSIG + 1] + w.X(2, k) * dq[QSIG + 2];
-    const Real z = w.X(0, k) * dq[QU] + w.X(1, k) * dq[QU + 1] + w.X(2, k) * dq[QU + 2];
+    const T y = w.X(0, k) * dq[QSIG] + w.X(1, k) * dq[QSIG + 1] + w.X(2, k) * dq[QSIG + 2];
+    const T z = w.X(0, k) * dq[QU] + w.X(1, k) * dq[QU + 1] + w.X(2, k) * dq[QU + 2];
     s[k] = y * w.invRho * w.invLam(k) * w.invLam(k);
     t[k] = z * w.invLam(k);
     alpha[kWaveMinus + k] = 0.5 * (s[k] + t[k]);  // c₋
     alpha[kWavePlus + k] = 0.5 * (s[k] - t[k]);   // c₊
   }
   // Step 2. u = X s = 𝒜_nn⁻¹ d(σe_n).
-  Real u[3];
+  T u[3];
   for (int a = 0; a < 3; ++a) u[a] = w.X(a, 0) * s[0] + w.X(a, 1) * s[1] + w.X(a, 2) * s[2];
   // Step 3. The "0" family (rows ρ, 𝓔, g e_n of eq. 138; the rest unit vectors).
   alpha[0] = dq[QRHO] + w.rho * u[w.d];
   alpha[1] = dq[QE] - (w.sn(0) * u[0] + w.sn(1) * u[1] + w.sn(2) * u[2]) * w.invRho;
   for (int c = 0; c < 18; ++c) alpha[2 + c] = dq[QG + c];
   alpha[20] = dq[QK];
-  Real* an = alpha + 2 + tensorEntry(0, w.d);  // α of column n of g
+  T* an = alpha + 2 + tensorEntry(0, w.d);  // α of column n of g
   for (int mu = 0; mu < 3; ++mu) an[mu] += w.g(mu, 0) * u[0] + w.g(mu, 1) * u[1] + w.g(mu, 2) * u[2];
 }
 

@@ -344,6 +344,30 @@ bool SolidPhysics::primitiveLanes(const Real* u, std::ptrdiff_t su, Real* q, std
   return true;
 }
 
+bool SolidPhysics::rateLanes(const Real* u, std::ptrdiff_t su, int dims, const std::array<Real, 3>& dx,
+                             Real& rate) const {
+  // maxRate's checks (ρ > 0, det g > 0, the model's), then its rates (eq. 139, the speeds).
+  RealLanes U[kNumCons];
+  for (int c = 0; c < kNumCons; ++c) U[c].copy_from(u + c * su, stdx::element_aligned);
+  materials::SolidStateLanes s;
+  LaneMask ok = stateFromConservedLanes(U, s);
+  ok = ok && s.g.determinant() > 0.0;
+  LaneMask valid;
+  const materials::ElasticResponseLanes r(*model_, s, valid);
+  if (!stdx::all_of(ok && valid)) return false;
+  Real lanes[3];
+  for (int d = 0; d < dims; ++d) {
+    Vec3 n = Vec3::Zero();
+    n(d) = 1;
+    LaneMask real;
+    const materials::Vec3Lanes speeds = materials::acousticSpeedsFromTensor(r.acousticTensor(n), r.density(), real);
+    if (!stdx::all_of(real)) return false;
+    lanes[d] = stdx::hmax((stdx::abs(s.v(d)) + speeds(0)) / dx[d]);
+  }
+  for (int d = 0; d < dims; ++d) rate = std::max(rate, lanes[d]);
+  return true;
+}
+
 void SolidPhysics::correctLanes(int d, int i, const hydro::RowsIn<kNumPrim>& q, const Real* const* t,
                                 const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
   // Step 1. U of the traced states plus the transverse increments (eqs. 56, 58).
@@ -480,21 +504,10 @@ void fluxLanes(int d, int i, const hydro::RowsIn<kNumPrim>& qL, const hydro::Row
     base[c] = r[c];
     stdx::where(fromLeft, base[c]) = l[c];
   }
-  BasicSolidWaves<V> w;
-  w.d = d;
-  w.rho = base[QRHO];
-  w.invRho = 1.0 / w.rho;
-  w.vn = base[QU + d];
-  for (int c = 0; c < 3; ++c) {
-    w.sn(c) = base[QSIG + c];
-    w.lam(c) = R.lam(c);
-    stdx::where(fromLeft, w.lam(c)) = L.lam(c);
-  }
-  for (int c = 0; c < 9; ++c) {
-    w.g.data()[c] = base[QG + c];
-    w.X.data()[c] = R.X.data()[c];
-    stdx::where(fromLeft, w.X.data()[c]) = L.X.data()[c];
-  }
+  V lamS[3], XS[9];  // the decomposition of that side
+  for (int c = 0; c < 3; ++c) lamS[c] = materials::select(fromLeft, L.lam(c), R.lam(c));
+  for (int c = 0; c < 9; ++c) XS[c] = materials::select(fromLeft, L.X.data()[c], R.X.data()[c]);
+  const BasicSolidWaves<V> w = wavesFromArrays(d, base[QRHO], base[QU + d], base + QSIG, base + QG, lamS, XS);
   V alpha[kNumWaves];
   for (int c = 0; c < kNumWaves; ++c) alpha[c] = 0.0;
   for (int k = 0; k < 3; ++k) {

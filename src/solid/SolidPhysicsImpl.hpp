@@ -79,6 +79,61 @@ inline SolidWaves wavesOf(int d, const Real* q, std::ptrdiff_t sq, const Real* a
                    loadVec3(a + o * sa, sa), loadMat3(a + (o + 3) * sa, sa));
 }
 
+/// The cells of `cells` row by row: with `grouped`, each run of |materials::RealLanes|
+/// cells of a row by group(i, j, k) (its first cell), which returns false when it has
+/// done nothing (the run is then done by one(i, j, k) cell by cell); the rest of the row,
+/// or every cell without `grouped`, by one.
+template <int D, class Group, class One>
+void forEachCellInGroups(const Box<D>& cells, bool grouped, const Group& group, const One& one) {
+  constexpr int w = static_cast<int>(materials::RealLanes::size());
+  int lo[3], hi[3];
+  boxBounds3(cells, lo, hi);
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      int i = lo[0];
+      if (grouped)
+        for (; i + w - 1 <= hi[0]; i += w)
+          if (!group(i, j, k))
+            for (int l = 0; l < w; ++l) one(i + l, j, k);
+      for (; i <= hi[0]; ++i) one(i, j, k);
+    }
+}
+
+/// Steps 2–3 of the PLM tracing of one cell (T = Real) or of one cell a SIMD lane: the
+/// characteristic slopes (eq. 138) of the one-sided differences q0 − ql, qh − q0, limited
+/// wave by wave (the MC limiter of the fluid's PLM; minmod for the acoustic waves where
+/// `plasticShock`) and by χ; then eq. (86), the waves that reach each face from the cell
+/// centre within the half step, α_ν(½ − λ_ν Δt/2Δx) at the high face for λ_ν ≥ 0 and
+/// −α_ν(½ + λ_ν Δt/2Δx) at the low face for λ_ν ≤ 0, synthesized (eq. 138) onto q0 into
+/// lo and hi.
+template <class T, class Mask>
+void tracePLM(const BasicSolidWaves<T>& w, const T* q0, const T* ql, const T* qh, const T& chi,
+              const Mask& plasticShock, Real dtdx, T* lo, T* hi) {
+  T dl[kNumPrim], dr[kNumPrim], al[kNumWaves], ar[kNumWaves], lam[kNumWaves];
+  for (int c = 0; c < kNumPrim; ++c) {
+    dl[c] = q0[c] - ql[c];
+    dr[c] = qh[c] - q0[c];
+  }
+  amplitudes(w, dl, al);
+  amplitudes(w, dr, ar);
+  eigenvalues(w, lam);
+  T am[kNumWaves], ap[kNumWaves];
+  for (int v = 0; v < kNumWaves; ++v) {
+    const T vl = fluid::recon::vanLeer(al[v], ar[v]);
+    const T sl = chi * (v >= kNumZeroWaves ? materials::select(plasticShock, fluid::recon::minmod(al[v], ar[v]), vl) : vl);
+    const T nu = lam[v] * dtdx;
+    ap[v] = materials::select(lam[v] >= 0.0, sl * (0.5 - 0.5 * nu), T(0.0));
+    am[v] = materials::select(lam[v] <= 0.0, -sl * (0.5 + 0.5 * nu), T(0.0));
+  }
+  T dm[kNumPrim], dp[kNumPrim];
+  synthesize(w, am, dm);
+  synthesize(w, ap, dp);
+  for (int c = 0; c < kNumPrim; ++c) {
+    lo[c] = q0[c] + dm[c];
+    hi[c] = q0[c] + dp[c];
+  }
+}
+
 /// Admissible traced state: finite, ρ > 0, det g > 0, det Fᵖ > 0.
 inline bool admissiblePrimitive(const Real* q) {
   Real sum = 0;
@@ -211,20 +266,11 @@ void SolidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a,
   };
   // Row by row: groups of cells in SIMD lanes (primitiveLanes, bit for bit the cell's
   // path), the rest and any group with a cell to diagnose one by one.
-  constexpr int w = static_cast<int>(materials::RealLanes::size());
-  int lo[3], hi[3];
-  boxBounds3(cells, lo, hi);
-  for (int k = lo[2]; k <= hi[2]; ++k)
-    for (int j = lo[1]; j <= hi[1]; ++j) {
-      int i = lo[0];
-      for (; i + w - 1 <= hi[0]; i += w) {
-        unsigned waves[w];
-        for (int l = 0; l < w; ++l) waves[l] = waveBits(i + l, j, k);
-        if (!primitiveLanes(&U(i, j, k, 0), U.sn, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn, D, waves))
-          for (int l = 0; l < w; ++l) cell(i + l, j, k);
-      }
-      for (; i <= hi[0]; ++i) cell(i, j, k);
-    }
+  detail::forEachCellInGroups(cells, true, [&](int i, int j, int k) {
+    unsigned waves[materials::RealLanes::size()];
+    for (std::size_t l = 0; l < materials::RealLanes::size(); ++l) waves[l] = waveBits(i + int(l), j, k);
+    return primitiveLanes(&U(i, j, k, 0), U.sn, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn, D, waves);
+  }, cell);
 }
 
 template <int D>
@@ -250,7 +296,7 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
   const bool ppm = opt_.reconstruction == SolidReconstruction::PPM || opt_.reconstruction == SolidReconstruction::PPMCS;
   const bool cs = opt_.reconstruction == SolidReconstruction::PPMCS;
   const bool source = opt_.traceSource && carried.p != nullptr;
-  forEachCell(cells, [&](int i, int j, int k) {
+  auto cell = [&](int i, int j, int k) {
     // Step 1. The cell's primitive vector with σ e_d (eq. 133 for n = e_d), and its
     // neighbours' along d (±1 for PLM, ±2 for PPM).
     auto gather = [&](int o, Real* out) {
@@ -270,39 +316,12 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       // wave by wave (the MC limiter of the fluid's PLM; minmod for the acoustic waves at
       // a plastic shock) and by χ.
       const SolidWaves w = detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn);
-      Real dl[kNumPrim], dr[kNumPrim], al[kNumWaves], ar[kNumWaves], lam[kNumWaves];
-      for (int c = 0; c < kNumPrim; ++c) {
-        dl[c] = q0[c] - ql[c];
-        dr[c] = qh[c] - q0[c];
-      }
-      amplitudes(w, dl, al);
-      amplitudes(w, dr, ar);
-      eigenvalues(w, lam);
-      const Real x = chi(i, j, k);
       // A plastic shock (SolidOptions::plasticShockMinmod): the cell flowed plastically
       // in the last step (a carried rate) and is compressed along d.
       bool plasticShock = false;
       if (opt_.plasticShockMinmod && carried.p && qh[QU + d] < ql[QU + d])
         for (int c = 0; c < kNumSolidCarried; ++c) plasticShock = plasticShock || carried(i, j, k, c) != 0;
-      // Step 3. Eq. (86): the waves that reach each face from the cell centre within
-      // the half step, α_ν(½ − λ_ν Δt/2Δx) at the high face for λ_ν ≥ 0, and
-      // −α_ν(½ + λ_ν Δt/2Δx) at the low face for λ_ν ≤ 0.
-      Real am[kNumWaves], ap[kNumWaves];
-      for (int v = 0; v < kNumWaves; ++v) {
-        const bool acoustic = v >= kNumZeroWaves;
-        const Real sl = x * (plasticShock && acoustic ? fluid::recon::minmod(al[v], ar[v])
-                                                      : fluid::recon::vanLeer(al[v], ar[v]));
-        const Real nu = lam[v] * dtdx;
-        ap[v] = lam[v] >= 0 ? sl * (0.5 - 0.5 * nu) : 0;
-        am[v] = lam[v] <= 0 ? -sl * (0.5 + 0.5 * nu) : 0;
-      }
-      Real dm[kNumPrim], dp[kNumPrim];
-      synthesize(w, am, dm);
-      synthesize(w, ap, dp);
-      for (int c = 0; c < kNumPrim; ++c) {
-        lo[c] += dm[c];
-        hi[c] += dp[c];
-      }
+      detail::tracePLM(w, q0, ql, qh, chi(i, j, k), plasticShock, dtdx, lo, hi);
     } else if (ppm) {
       detail::tracePPM(dtdx, gather, q0, detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn),
                        chi(i, j, k), cs, lo, hi);
@@ -343,7 +362,12 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       qm(i, j, k, c) = lo[c];
       qp(i, j, k, c) = hi[c];
     }
-  });
+  };
+  // PLM row by row: groups of cells in SIMD lanes (bit for bit the cell's path), the rest,
+  // and any group with a cell whose half-step source is to be added, one by one.
+  detail::forEachCellInGroups(cells, plm, [&](int i, int j, int k) {
+    return tracePLMLanes(d, i, j, k, dtdx, q, a, chi, carried, source, qm, qp);
+  }, cell);
   // Step 6. The model's traction of each traced state, which its corrections subtract
   // (row by row: tracedTractionRow takes groups of states in SIMD lanes).
   if (!traced) return;
@@ -359,6 +383,56 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
         for (int c = 0; c < 3; ++c) tr[c] = ts.rowAt(lo[0], j, k, c);
         tracedTractionRow(d, n, qr, tr);
       }
+}
+
+inline bool SolidPhysics::tracePLMLanes(int d, int i, int j, int k, Real dtdx, ConstView q, ConstView a,
+                                        ConstView chi, ConstView carried, bool source, View qm, View qp) const {
+  using V = materials::RealLanes;
+  using M = materials::LaneMask;
+  namespace stdx = materials::stdx;
+  const int s[3] = {d == 0, d == 1, d == 2};
+  auto load = [&](ConstView f, int o, int c) {
+    V x;
+    x.copy_from(&f(i + o * s[0], j + o * s[1], k + o * s[2], c), stdx::element_aligned);
+    return x;
+  };
+  // The cells that flowed in the last step (a carried rate): with the half-step source
+  // on, a group with one is traced cell by cell.
+  M flowed(false);
+  if (carried.p)
+    for (int c = 0; c < kNumSolidCarried; ++c) flowed = flowed || load(carried, 0, c) != 0.0;
+  if (source && stdx::any_of(flowed)) return false;
+  // Step 1. The cells' primitive vectors with σ e_d and their neighbours' along d.
+  V q0[kNumPrim], ql[kNumPrim], qh[kNumPrim];
+  for (int o = -1; o <= 1; ++o) {
+    V* out = o == 0 ? q0 : (o < 0 ? ql : qh);
+    for (int c = 0; c < QSIG; ++c) out[c] = load(q, o, c);
+    for (int c = 0; c < 3; ++c) out[QSIG + c] = load(a, o, ASIG + 3 * d + c);
+  }
+  // Steps 2–3 as the cell's path (detail::wavesOf, detail::tracePLM).
+  const int o = AWAVE + 12 * d;
+  V lam[3], X[9];
+  for (int c = 0; c < 3; ++c) lam[c] = load(a, 0, o + c);
+  for (int c = 0; c < 9; ++c) X[c] = load(a, 0, o + 3 + c);
+  const BasicSolidWaves<V> w = wavesFromArrays(d, q0[QRHO], q0[QU + d], q0 + QSIG, q0 + QG, lam, X);
+  const M plasticShock = opt_.plasticShockMinmod && carried.p ? flowed && qh[QU + d] < ql[QU + d] : M(false);
+  V lo[kNumPrim], hi[kNumPrim];
+  detail::tracePLM(w, q0, ql, qh, load(chi, 0, 0), plasticShock, dtdx, lo, hi);
+  // Step 5. The safeguard (detail::admissiblePrimitive): an inadmissible traced state is
+  // the cell value.
+  for (const auto& [t, out] : {std::pair<const V*, View>{lo, qm}, std::pair<const V*, View>{hi, qp}}) {
+    V sum = 0.0;
+    for (int c = 0; c < kNumPrim; ++c) sum += t[c];
+    materials::Mat3Lanes g, Fp;
+    for (int c = 0; c < 9; ++c) {
+      g.data()[c] = t[QG + c];
+      Fp.data()[c] = t[QFP + c];
+    }
+    const M ok = stdx::isfinite(sum) && t[QRHO] > 0.0 && g.determinant() > 0.0 && Fp.determinant() > 0.0;
+    for (int c = 0; c < kNumPrim; ++c)
+      materials::select(ok, t[c], q0[c]).copy_to(&out(i, j, k, c), stdx::element_aligned);
+  }
+  return true;
 }
 
 template <int D>
@@ -394,7 +468,7 @@ template <int D>
 Real SolidPhysics::maxRate(const Box<D>& cells, ConstView U, const std::array<Real, D>& dx) const {
   const materials::ElasticPlasticSolid& m = *model_;
   Real rate = 0;
-  forEachCell(cells, [&](int i, int j, int k) {
+  auto cell = [&](int i, int j, int k) {
     bool ok;
     const materials::SolidState s = detail::stateOf(U, i, j, k, ok);
     if (!ok || !(s.g.determinant() > 0))
@@ -414,7 +488,15 @@ Real SolidPhysics::maxRate(const Box<D>& cells, ConstView U, const std::array<Re
                                  e.what()),
                      cellSite("solid", i, j, k, detail::describe(s)));
     }
-  });
+  };
+  // Row by row, groups of cells in SIMD lanes (rateLanes: each lane's rates bit for bit the
+  // cell's; the maximum does not depend on the order), a group with a cell to diagnose
+  // and the rest one by one.
+  std::array<Real, 3> idx{1, 1, 1};
+  for (int d = 0; d < D; ++d) idx[d] = dx[d];
+  detail::forEachCellInGroups(cells, true, [&](int i, int j, int k) {
+    return rateLanes(&U(i, j, k, 0), U.sn, D, idx, rate);
+  }, cell);
   return rate;
 }
 

@@ -720,6 +720,14 @@ materials::SolidState randomCopperState(const materials::ElasticPlasticSolid& mo
   return s;
 }
 
+/// The conserved vector of state s into cell (i, j, k) of U.
+void storeConservedAt(const SolidPhysics& phys, const materials::SolidState& s, View U, int i, int j, int k) {
+  Real qc[kNumPrim], uc[kNumCons];
+  storePrimitive(s, Vec3::Zero(), qc);
+  phys.primToCons(qc, uc);
+  for (int c = 0; c < kNumCons; ++c) U(i, j, k, c) = uc[c];
+}
+
 /// n random traced states and transverse increments by rows (component c of state i at
 /// [c·n + i]): copper strained by up to 2 % elastically and 30 % plastically, hot or below
 /// the cold curve, moving; increments from 1e-6 to 10 times the state (so that many
@@ -1042,11 +1050,7 @@ TEST_CASE("solid: the primitives in SIMD lanes are those of each cell, bit for b
   std::mt19937 gen(41);
   const View Uv = U.view();
   forEachCell(cells, [&](int i, int j, int k) {
-    const materials::SolidState s = randomCopperState(*model, gen, {0.02, 0.2, 1.0, 0.3, 0.05});
-    Real qc[kNumPrim], uc[kNumCons];
-    storePrimitive(s, Vec3::Zero(), qc);
-    phys.primToCons(qc, uc);
-    for (int c = 0; c < kNumCons; ++c) Uv(i, j, k, c) = uc[c];
+    storeConservedAt(phys, randomCopperState(*model, gen, {0.02, 0.2, 1.0, 0.3, 0.05}), Uv, i, j, k);
   });
   const std::array<Box<3>, 3> waveBoxes = {cells, Box<3>(IntVect<3>{0, 1, 0}, IntVect<3>{2 * w + 2, 2, 1}),
                                            Box<3>(IntVect<3>{3, 0, 0}, IntVect<3>{w + 1, 2, 1})};
@@ -1076,4 +1080,93 @@ TEST_CASE("solid: the primitives in SIMD lanes are those of each cell, bit for b
   const std::string where = "cell (" + std::to_string(w + 1) + ", 1, 1)";
   CHECK_THROWS_WITH(phys.primitives<3>(cells, U.constView(), q.view(), a.view(), waveBoxes),
                     Catch::Contains(where));
+}
+
+TEST_CASE("solid: the PLM tracing in SIMD lanes is that of each cell, bit for bit", "[solid]") {
+  // SolidPhysics::trace with PLM takes a row's cells in groups of |RealLanes|
+  // (tracePLMLanes) and the rest one by one. A cell's traced states depend on its own
+  // and its two neighbours' values only, so tracing the box at once (long rows: lanes)
+  // and column by column (rows of one cell: the cell's path) must give the same bits. On
+  // random copper states, flattening χ in [0, 1], the last step's plastic rates in a
+  // third of the cells (the minmod of a plastic shock where the cell is compressed), in
+  // every direction; with the half-step source off (the flowed cells in lanes too) and
+  // on (a group with a flowed cell is traced cell by cell).
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const int w = static_cast<int>(materials::RealLanes::size());
+  const Box<3> cells(IntVect<3>{0, 0, 0}, IntVect<3>{3 * w + 1, 1, 1});
+  const Box<3> grown = grow(cells, 1);
+  FArray<3> U(grown, kNumCons), q(grown, kNumPrim), a(grown, SolidPhysics::kNumAux), chi(grown, 1),
+      carried(grown, kNumSolidCarried);
+  std::mt19937 gen(43);
+  std::uniform_real_distribution<Real> u(0, 1);
+  const View Uv = U.view(), xv = chi.view(), cv = carried.view();
+  const SolidPhysics p0(model, SolidOptions{});
+  forEachCell(grown, [&](int i, int j, int k) {
+    storeConservedAt(p0, randomCopperState(*model, gen, {0.01, 0.2, 0.3, 0.3, 0.02}), Uv, i, j, k);
+    xv(i, j, k) = u(gen);
+    const bool flowed = u(gen) < 1.0 / 3;
+    for (int c = 0; c < kNumSolidCarried; ++c) cv(i, j, k, c) = flowed ? 0.01 * (u(gen) - 0.5) : 0.0;
+  });
+  for (const bool source : {false, true}) {
+    SolidOptions opt;
+    opt.reconstruction = SolidReconstruction::PLM;
+    opt.traceSource = source;
+    const SolidPhysics phys(model, opt);
+    phys.primitives<3>(grown, U.constView(), q.view(), a.view());
+    for (int d = 0; d < 3; ++d) {
+      FArray<3> qm1(cells, kNumPrim), qp1(cells, kNumPrim), qm2(cells, kNumPrim), qp2(cells, kNumPrim);
+      const Real dt = 1e-3, dx = 0.01;
+      phys.trace<3>(d, cells, dt, dx, q.constView(), a.constView(), chi.constView(), carried.constView(), qm1.view(),
+                    qp1.view());
+      for (int i = cells.lo(0); i <= cells.hi(0); ++i) {
+        const Box<3> column(IntVect<3>{i, cells.lo(1), cells.lo(2)}, IntVect<3>{i, cells.hi(1), cells.hi(2)});
+        phys.trace<3>(d, column, dt, dx, q.constView(), a.constView(), chi.constView(), carried.constView(),
+                      qm2.view(), qp2.view());
+      }
+      long same = 0, values = 0, moved = 0;
+      const View m1 = qm1.view(), p1 = qp1.view(), m2 = qm2.view(), p2 = qp2.view();
+      const ConstView qq = q.constView();
+      forEachCell(cells, [&](int i, int j, int k) {
+        bool differs = false;
+        for (int c = 0; c < kNumPrim; ++c, values += 2) {
+          same += std::memcmp(&m1(i, j, k, c), &m2(i, j, k, c), sizeof(Real)) == 0;
+          same += std::memcmp(&p1(i, j, k, c), &p2(i, j, k, c), sizeof(Real)) == 0;
+          differs = differs || (c < QSIG && m1(i, j, k, c) != qq(i, j, k, c));
+        }
+        moved += differs;
+      });
+      INFO("source " << source << ", d = " << d);
+      CHECK(same == values);
+      CHECK(moved > cells.numPts() / 2);  // most traced states are not their cell's value
+    }
+  }
+}
+
+TEST_CASE("solid: the time step's rate in SIMD lanes is that of the cells one by one", "[solid]") {
+  // SolidPhysics::maxRate takes a row's cells in groups of |RealLanes| (rateLanes). Over a
+  // box of random moving copper states, the rate of the box equals, exactly, the largest
+  // rate of its columns of one cell (rows of one cell: the cell's path), and with one
+  // state made invalid (ρ < 0) inside a group the box's rate names that cell.
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, SolidOptions{});
+  const int w = static_cast<int>(materials::RealLanes::size());
+  const Box<3> cells(IntVect<3>{0, 0, 0}, IntVect<3>{2 * w + 3, 2, 1});
+  FArray<3> U(cells, kNumCons);
+  std::mt19937 gen(47);
+  const View Uv = U.view();
+  forEachCell(cells, [&](int i, int j, int k) {
+    storeConservedAt(phys, randomCopperState(*model, gen, {0.02, 0.2, 2.0, 0.3, 0.05}), Uv, i, j, k);
+  });
+  const std::array<Real, 3> dx = {0.01, 0.02, 0.015};
+  const Real rate = phys.maxRate<3>(cells, U.constView(), dx);
+  Real byColumn = 0;
+  for (int i = cells.lo(0); i <= cells.hi(0); ++i)
+    byColumn = std::max(byColumn, phys.maxRate<3>(Box<3>(IntVect<3>{i, cells.lo(1), cells.lo(2)},
+                                                          IntVect<3>{i, cells.hi(1), cells.hi(2)}),
+                                                   U.constView(), dx));
+  CHECK(rate > 0);
+  CHECK(std::memcmp(&rate, &byColumn, sizeof(Real)) == 0);
+  Uv(w + 2, 1, 0, URHO) = -1;
+  const std::string where = "cell (" + std::to_string(w + 2) + ", 1, 0)";
+  CHECK_THROWS_WITH(phys.maxRate<3>(cells, U.constView(), dx), Catch::Contains(where));
 }
