@@ -58,17 +58,7 @@ inline materials::SolidState stateOf(ConstView U, int i, int j, int k, bool& ok)
 /// The SolidWaves of direction d from a state's ρ, v_d, σ e_d, g and its acoustic
 /// decomposition (λ_ac, X_ac).
 inline SolidWaves wavesFrom(int d, Real rho, Real vn, const Vec3& sn, const Mat3& g, const Vec3& lam, const Mat3& X) {
-  SolidWaves w;
-  w.d = d;
-  w.rho = rho;
-  w.invRho = 1 / rho;
-  w.vn = vn;
-  w.sn = sn;
-  w.g = g;
-  w.lam = lam;
-  w.invLam = lam.cwiseInverse();
-  w.X = X;
-  return w;
+  return wavesFromArrays(d, rho, vn, sn.data(), g.data(), lam.data(), X.data());
 }
 
 /// The SolidWaves of direction d of a cell from its q (density, velocity, g) and aux
@@ -135,11 +125,18 @@ void tracePLM(const BasicSolidWaves<T>& w, const T* q0, const T* ql, const T* qh
 }
 
 /// Admissible traced state: finite, ρ > 0, det g > 0, det Fᵖ > 0.
-inline bool admissiblePrimitive(const Real* q) {
-  Real sum = 0;
+/// T = Real (a bool) or SIMD lanes of one state each (a mask, the same test per lane).
+template <class T>
+auto admissiblePrimitive(const T* q) {
+  using std::isfinite;
+  T sum = 0.0;
   for (int c = 0; c < kNumPrim; ++c) sum += q[c];
-  if (!std::isfinite(sum) || !(q[QRHO] > 0)) return false;
-  return loadMat3(q + QG).determinant() > 0 && loadMat3(q + QFP).determinant() > 0;
+  Eigen::Matrix<T, 3, 3> g, Fp;
+  for (int c = 0; c < 9; ++c) {
+    g.data()[c] = q[QG + c];
+    Fp.data()[c] = q[QFP + c];
+  }
+  return isfinite(sum) && q[QRHO] > 0.0 && g.determinant() > 0.0 && Fp.determinant() > 0.0;
 }
 
 /// The PPM face states of one cell in direction d (eqs. 64–73 with the tracing of eqs.
@@ -421,14 +418,7 @@ inline bool SolidPhysics::tracePLMLanes(int d, int i, int j, int k, Real dtdx, C
   // Step 5. The safeguard (detail::admissiblePrimitive): an inadmissible traced state is
   // the cell value.
   for (const auto& [t, out] : {std::pair<const V*, View>{lo, qm}, std::pair<const V*, View>{hi, qp}}) {
-    V sum = 0.0;
-    for (int c = 0; c < kNumPrim; ++c) sum += t[c];
-    materials::Mat3Lanes g, Fp;
-    for (int c = 0; c < 9; ++c) {
-      g.data()[c] = t[QG + c];
-      Fp.data()[c] = t[QFP + c];
-    }
-    const M ok = stdx::isfinite(sum) && t[QRHO] > 0.0 && g.determinant() > 0.0 && Fp.determinant() > 0.0;
+    const M ok = detail::admissiblePrimitive(t);
     for (int c = 0; c < kNumPrim; ++c)
       materials::select(ok, t[c], q0[c]).copy_to(&out(i, j, k, c), stdx::element_aligned);
   }
