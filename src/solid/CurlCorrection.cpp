@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
+#include <vector>
 
 #include "core/Error.hpp"
 #include "grid/FArray.hpp"
@@ -11,34 +13,48 @@ namespace cesf::solid {
 
 namespace {
 
-/// ∂_a of cell data f at the corner (i+½, j+½, k+½) of node index n: the mean over the
-/// 2^(D−1) pairs of cells across the corner in direction a of (f(hi) − f(lo))/Δx_a.
-template <int D, class F>
-Real cornerDerivative(const int n[3], int a, Real dxa, F&& f) {
-  Real s = 0;
-  int pairs = 0;
-  const int nb = D - 1;
-  for (int m = 0; m < (1 << nb); ++m) {
-    int lo[3] = {n[0], n[1], n[2]}, hi[3] = {n[0], n[1], n[2]};
+/// The 2^(D−1) pairs of cells across a corner in direction a, as offsets in a view's
+/// linear index from the cell whose index is the corner's node index n (the corner
+/// n + ½): pair m is (n + s_m, n + s_m + e_a), s_m running over the other directions'
+/// 0/1 shifts with the first other direction in bit 0.
+template <int D>
+struct CornerPairs {
+  static constexpr int kCount = 1 << (D - 1);
+  std::ptrdiff_t lo[kCount], hi[kCount];
+};
+
+template <int D, class T>
+CornerPairs<D> cornerPairs(int a, const ArrayView<T>& v) {
+  const std::ptrdiff_t stride[3] = {1, v.sj, v.sk};
+  CornerPairs<D> pr;
+  for (int m = 0; m < CornerPairs<D>::kCount; ++m) {
+    std::ptrdiff_t o = 0;
     int bit = 0;
     for (int b = 0; b < D; ++b) {
       if (b == a) continue;
-      const int s_b = (m >> bit++) & 1;  // cell n_b or n_b + 1 across the corner
-      lo[b] += s_b;
-      hi[b] += s_b;
+      if ((m >> bit++) & 1) o += stride[b];
     }
-    hi[a] += 1;
-    s += f(hi) - f(lo);
-    ++pairs;
+    pr.lo[m] = o;
+    pr.hi[m] = o + stride[a];
   }
-  return s / (pairs * dxa);
+  return pr;
 }
 
-}  // namespace
+/// ∂_a f at the corners n .. n + len − 1 of a row: the mean over the pairs across each
+/// corner of (f(hi) − f(lo))/Δx_a, f pointing at the cell of the first corner's node
+/// index (denom = 2^(D−1) Δx_a).
+template <int D>
+void cornerDerivativeRow(const Real* __restrict f, const CornerPairs<D>& pr, Real denom, int len,
+                         Real* __restrict out) {
+  for (int i = 0; i < len; ++i) {
+    Real s = 0;
+    for (int m = 0; m < CornerPairs<D>::kCount; ++m) s += f[i + pr.hi[m]] - f[i + pr.lo[m]];
+    out[i] = s / denom;
+  }
+}
 
-namespace {
-
-/// The correction on the valid cells of U where `keep(l, i, j, k)` holds.
+/// The correction on the valid cells of U where `keep(l, i, j, k)` holds (called once per
+/// valid cell, i innermost).
 template <int D, class Keep>
 void curlCorrectionWhere(LevelData<D>& U, Real nu, Keep&& keep) {
   if (nu == 0 || D == 1) return;
@@ -47,47 +63,71 @@ void curlCorrectionWhere(LevelData<D>& U, Real nu, Keep&& keep) {
   Real h = dom.dx(0);
   for (int d = 1; d < D; ++d) h = std::min(h, dom.dx(d));
   const Real coef = nu * h * h;
-  FArray<D> omega;  // (scratch from box to box: Step 1 writes every value Step 2 reads)
+  Real denom[3] = {0, 0, 0};
+  for (int a = 0; a < D; ++a) denom[a] = CornerPairs<D>::kCount * dom.dx(a);
+  FArray<D> omega;           // (scratch from box to box: Step 1 writes every value Step 2 reads)
+  std::vector<Real> rows;    // 27 rows of derivatives ∂_α (·)_μβ, and one row of zeros
   for (int l = 0; l < U.numLocal(); ++l) {
     const Box<D> valid = U.validBox(l);
     const View u = U[l].view();
-    // Step 1. ω_μγ = ε_γαβ ∂_α g_μβ at the corners around the valid cells: node index n
-    // is the corner (n + ½); nodes lo − 1 .. hi in each grid direction.
     const Box<D> nodes(valid.lo() - IntVect<D>::unit(), valid.hi());
     omega.reshape(nodes, 9);
     const View w = omega.view();
-    forEachCell(nodes, [&](int i, int j, int k) {
-      const int n[3] = {i, j, k};
-      Real dg[3][3][3] = {};  // dg[α][μ][β] = ∂_α g_μβ
-      for (int a = 0; a < D; ++a)
-        for (int beta = 0; beta < 3; ++beta)
-          for (int mu = 0; mu < 3; ++mu) {
-            const int c = UG + tensorEntry(mu, beta);
-            dg[a][mu][beta] =
-                cornerDerivative<D>(n, a, dom.dx(a), [&](const int* p) { return Real(u(p[0], p[1], p[2], c)); });
+    int lo[3], hi[3];
+    boxBounds3(nodes, lo, hi);
+    const int len = hi[0] - lo[0] + 1;
+    rows.assign(static_cast<std::size_t>(28) * static_cast<std::size_t>(len), 0.0);
+    // d(α, μ, β): the row of ∂_α of entry (μ, β); the zero row for α ≥ D.
+    const auto d = [&](int a, int mu, int beta) -> Real* {
+      return rows.data() + static_cast<std::size_t>(a < D ? 9 * a + 3 * mu + beta : 27) * len;
+    };
+    CornerPairs<D> pu[3], pw[3];
+    for (int a = 0; a < D; ++a) {
+      pu[a] = cornerPairs<D>(a, u);
+      pw[a] = cornerPairs<D>(a, w);
+    }
+    // Step 1. ω_μγ = ε_γαβ ∂_α g_μβ at the corners around the valid cells: node index n
+    // is the corner (n + ½); nodes lo − 1 .. hi in each grid direction.
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j) {
+        for (int a = 0; a < D; ++a)
+          for (int beta = 0; beta < 3; ++beta)
+            for (int mu = 0; mu < 3; ++mu)
+              cornerDerivativeRow<D>(u.rowAt(lo[0], j, k, UG + tensorEntry(mu, beta)), pu[a], denom[a], len,
+                                     d(a, mu, beta));
+        for (int mu = 0; mu < 3; ++mu) {
+          Real* __restrict w0 = w.rowAt(lo[0], j, k, 3 * mu + 0);
+          Real* __restrict w1 = w.rowAt(lo[0], j, k, 3 * mu + 1);
+          Real* __restrict w2 = w.rowAt(lo[0], j, k, 3 * mu + 2);
+          const Real *d12 = d(1, mu, 2), *d21 = d(2, mu, 1), *d20 = d(2, mu, 0), *d02 = d(0, mu, 2),
+                     *d01 = d(0, mu, 1), *d10 = d(1, mu, 0);
+          for (int i = 0; i < len; ++i) {
+            w0[i] = d12[i] - d21[i];
+            w1[i] = d20[i] - d02[i];
+            w2[i] = d01[i] - d10[i];
           }
-      for (int mu = 0; mu < 3; ++mu) {
-        w(i, j, k, 3 * mu + 0) = dg[1][mu][2] - dg[2][mu][1];
-        w(i, j, k, 3 * mu + 1) = dg[2][mu][0] - dg[0][mu][2];
-        w(i, j, k, 3 * mu + 2) = dg[0][mu][1] - dg[1][mu][0];
+        }
       }
-    });
     // Step 2. (∇×ω_μ)_β = ε_βαγ ∂_α ω_μγ at the cell centres from the corners around
     // them (cell i lies between the nodes i − 1 and i), and g_μβ −= ν h² (∇×ω_μ)_β.
-    const ConstView wc = omega.constView();
-    forEachCell(valid, [&](int i, int j, int k) {
-      if (!keep(l, i, j, k)) return;
-      const int n[3] = {i - (D > 0), j - (D > 1), k - (D > 2)};
-      Real dw[3][3][3] = {};  // dw[α][μ][γ] = ∂_α ω_μγ
-      for (int a = 0; a < D; ++a)
-        for (int c = 0; c < 9; ++c)
-          dw[a][c / 3][c % 3] =
-              cornerDerivative<D>(n, a, dom.dx(a), [&](const int* p) { return Real(wc(p[0], p[1], p[2], c)); });
-      for (int mu = 0; mu < 3; ++mu) {
-        const Real r[3] = {dw[1][mu][2] - dw[2][mu][1], dw[2][mu][0] - dw[0][mu][2], dw[0][mu][1] - dw[1][mu][0]};
-        for (int beta = 0; beta < 3; ++beta) u(i, j, k, UG + tensorEntry(mu, beta)) -= coef * r[beta];
+    int vlo[3], vhi[3];
+    boxBounds3(valid, vlo, vhi);
+    const int n = vhi[0] - vlo[0] + 1;
+    for (int k = vlo[2]; k <= vhi[2]; ++k)
+      for (int j = vlo[1]; j <= vhi[1]; ++j) {
+        const int nj = j - (D > 1), nk = k - (D > 2);
+        for (int a = 0; a < D; ++a)
+          for (int c = 0; c < 9; ++c)
+            cornerDerivativeRow<D>(w.rowAt(vlo[0] - 1, nj, nk, c), pw[a], denom[a], n, d(a, c / 3, c % 3));
+        for (int i = 0; i < n; ++i) {
+          if (!keep(l, vlo[0] + i, j, k)) continue;
+          for (int mu = 0; mu < 3; ++mu) {
+            const Real r[3] = {d(1, mu, 2)[i] - d(2, mu, 1)[i], d(2, mu, 0)[i] - d(0, mu, 2)[i],
+                               d(0, mu, 1)[i] - d(1, mu, 0)[i]};
+            for (int beta = 0; beta < 3; ++beta) u(vlo[0] + i, j, k, UG + tensorEntry(mu, beta)) -= coef * r[beta];
+          }
+        }
       }
-    });
   }
 }
 
