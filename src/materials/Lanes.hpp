@@ -31,7 +31,7 @@ using Mat3Lanes = Eigen::Matrix<RealLanes, 3, 3>;
 /// written once with masks runs on one state or on lanes.
 inline Real select(bool m, Real a, Real b) { return m ? a : b; }
 template <class Abi>
-stdx::simd<Real, Abi> select(const stdx::simd_mask<Real, Abi>& m, const stdx::simd<Real, Abi>& a,
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> select(const stdx::simd_mask<Real, Abi>& m, const stdx::simd<Real, Abi>& a,
                              const stdx::simd<Real, Abi>& b) {
   stdx::simd<Real, Abi> r = b;
   stdx::where(m, r) = a;

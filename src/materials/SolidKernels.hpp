@@ -16,23 +16,21 @@
 #include <complex>
 
 #include "materials/Dual.hpp"
+#include "materials/ElementaryFunctions.hpp"
 #include "materials/Lanes.hpp"
 #include "materials/SolidParams.hpp"
 
-namespace cesf::materials::kernels {
+namespace cesf::materials {
 
-/// Real cube root.
-inline double cbrtT(double x) { return std::cbrt(x); }
-/// Lane by lane cube root (SIMD lanes: Lanes.hpp; each lane std::cbrt of its value).
-template <class Abi>
-std::experimental::simd<double, Abi> cbrtT(const std::experimental::simd<double, Abi>& x) {
-  return std::experimental::cbrt(x);
-}
-/// Complex cube root (principal branch; the argument is near the positive real axis).
+/// Complex cube root and exp (principal branch; the argument is near the positive real
+/// axis), for the complex-step check; a double, lanes and dual numbers take those of
+/// ElementaryFunctions.hpp.
 inline std::complex<double> cbrtT(const std::complex<double>& z) { return std::pow(z, 1.0 / 3.0); }
-/// Dual cube root (the derivative of the real one).
-template <int N, class S>
-DualN<N, S> cbrtT(const DualN<N, S>& z) { return cbrt(z); }
+inline std::complex<double> expT(const std::complex<double>& z) { return std::exp(z); }
+
+}  // namespace cesf::materials
+
+namespace cesf::materials::kernels {
 
 /// r_K of eq. (110) at x = (ρ₀/ρ)^(1/3).
 template <class T>
@@ -62,8 +60,7 @@ void shearModulus(const SolidParams& p, const T& x, T& G, T& dGdx) {
   const double m = p.K0S * p.G0prime / p.G0 - 1.0;
   const double rp = 1.5 * m;         // dr_G/dx
   const T r = rp * (x - 1.0);        // eq. (115)
-  using std::exp;
-  const T ex = exp(-r);
+  const T ex = expT(-r);
   const T ix = 1.0 / x;
   const T h = (1.0 - r) * ix - 2.0 * (x - 1.0) * ix * ix;  // eq. (114) bracket, with ρ/ρ₀ = x⁻³
   const T hp = -rp * ix - (1.0 - r) * ix * ix - 2.0 * ix * ix + 4.0 * (x - 1.0) * ix * ix * ix;
@@ -83,8 +80,7 @@ T gruneisen(const SolidParams& p, const T& J) {
 /// The volume factor of eq. (111): exp[(γ₀ − γ)/q].
 template <class T>
 T thermalFactor(const SolidParams& p, const T& gamma) {
-  using std::exp;
-  return exp((p.gamma0 - gamma) / p.q);
+  return expT((p.gamma0 - gamma) / p.q);
 }
 
 // The 3 × 3 products, trace and inverse the kernels need, written out: the same operations
@@ -167,8 +163,7 @@ ElasticEval<T> evaluateElastic(const SolidParams& p, const Eigen::Matrix<T, 3, 3
   ev.J = Fe.determinant();
   ev.rho = p.rho0 / ev.J;                         // eq. (96a), (108c)
   ev.x = cbrtT(ev.J);
-  using std::exp;
-  const T expMinusR = exp(-rK(p, ev.x));
+  const T expMinusR = expT(-rK(p, ev.x));
   ev.Eh = hydroEnergy(p, ev.x, expMinusR);
   ev.Ph = hydroPressure(p, ev.x, expMinusR);
   ev.gamma = gruneisen(p, ev.J);
@@ -208,8 +203,7 @@ ElasticEval<T> evaluateElastic(const SolidParams& p, const Eigen::Matrix<T, 3, 3
 /// 𝓔_w (eq. 116).
 template <class T>
 T workHardeningEnergy(const SolidParams& p, const T& kappa) {
-  using std::exp;
-  return p.theta0 / p.rho0 * (kappa + (exp(-p.theta1 * kappa) - 1.0) / p.theta1);  // eq. (116)
+  return p.theta0 / p.rho0 * (kappa + (expT(-p.theta1 * kappa) - 1.0) / p.theta1);  // eq. (116)
 }
 
 /// 𝓔_t = 𝓔 − 𝓔_h − 𝓔_s − 𝓔_w (eq. 121) of the state of energy e and hardening κ whose

@@ -482,7 +482,8 @@ TEST_CASE("solid reference: the tension branch ends where hyperbolicity is lost"
     // u*(σ*) decreases strictly up to the limit, where c = 0 at the star state.
     Real uPrev = c.velocity(c.ahead().sigmaN());
     for (int k = 1; k <= 50; ++k) {
-      const Real s = c.ahead().sigmaN() + (sMax - c.ahead().sigmaN()) * k / 50;
+      // (the last point is the limit itself: a + (b − a)·50/50 may round above b)
+      const Real s = k == 50 ? sMax : c.ahead().sigmaN() + (sMax - c.ahead().sigmaN()) * k / 50;
       const Real u = c.velocity(s);
       CHECK(u < uPrev);
       uPrev = u;
