@@ -89,7 +89,7 @@ template <int D>
 void flattening(const Box<D>& cells, ConstView q, ConstView aux, View chi, const FlatteningParams& p);
 
 /// The same χ from any rows: P is component pc of pv, u_e component uc + e of uv (both on
-/// `cells` grown by 3 in e, with the same strides), K_S of direction e component
+/// `cells` grown by 3 in e, each with its own strides), K_S of direction e component
 /// kc + kcStep·e of kv (on `cells` grown by 1). `flattening` is this with the fluid's
 /// components (kcStep = 0); the solid passes −tr σ/3, v_e and ρλ₀² of direction e.
 template <int D>

@@ -68,10 +68,10 @@ inline void chiTildeRowImpl(const Real* __restrict pm2, const Real* __restrict p
   }
 }
 
-/// χ̃_e on a row: P, u_e rows with stride o in direction e, K_S row, output row x.
-inline void chiTildeRow(const Real* P, const Real* u, const Real* ks, std::ptrdiff_t o, const FlatteningParams& f,
-                        Real* x, int n) {
-  chiTildeRowImpl(P - 2 * o, P - o, P + o, P + 2 * o, u - o, u + o, ks, f.a0, f.a1, f.Z0, f.Z1, x, n);
+/// χ̃_e on a row: P and u_e rows with strides op, ou in direction e, K_S row, output row x.
+inline void chiTildeRow(const Real* P, std::ptrdiff_t op, const Real* u, std::ptrdiff_t ou, const Real* ks,
+                        const FlatteningParams& f, Real* x, int n) {
+  chiTildeRowImpl(P - 2 * op, P - op, P + op, P + 2 * op, u - ou, u + ou, ks, f.a0, f.a1, f.Z0, f.Z1, x, n);
 }
 
 }  // namespace recon
@@ -104,12 +104,11 @@ void flatteningFrom(const Box<D>& cells, ConstView pv, int pc, ConstView uv, int
     const int nx = ah[0] - al[0] + 1, ny = ah[1] - al[1] + 1, nz = ah[2] - al[2] + 1;
     const std::ptrdiff_t xj = nx, xk = std::ptrdiff_t(nx) * ny;
     Real* X = scratch(std::size_t(xk) * nz, 0);
-    CESF_REQUIRE(stride(pv, e) == stride(uv, e), "flattening: P and u must have the same strides");
-    const std::ptrdiff_t oq = stride(pv, e);
+    const std::ptrdiff_t op = stride(pv, e), ou = stride(uv, e);
     for (int k = al[2]; k <= ah[2]; ++k)
       for (int j = al[1]; j <= ah[1]; ++j)
-        chiTildeRow(pv.rowAt(al[0], j, k, pc), uv.rowAt(al[0], j, k, uc + e), kv.rowAt(al[0], j, k, kc + kcStep * e),
-                    oq, p, X + (j - al[1]) * xj + (k - al[2]) * xk, nx);
+        chiTildeRow(pv.rowAt(al[0], j, k, pc), op, uv.rowAt(al[0], j, k, uc + e), ou,
+                    kv.rowAt(al[0], j, k, kc + kcStep * e), p, X + (j - al[1]) * xj + (k - al[2]) * xk, nx);
     // Step 3. Eq. (78): χ = min over c − e, c, c + e of χ̃_e (and over e, by repetition).
     const std::ptrdiff_t ox = e == 0 ? 1 : (e == 1 ? xj : xk);
     for (int k = lo[2]; k <= hi[2]; ++k)

@@ -154,16 +154,32 @@ inline void forNeighbours(int i, int j, int k, int r, F&& f) {
       for (int a = -r; a <= r; ++a) f(i + a, j + b, k + c);
 }
 
+/// How the components of an FArray lie in memory (its views' strides say it: sn, sj, sk).
+enum class FArrayLayout {
+  /// Each component one block of all the points (i fastest, then j, k; the component
+  /// slowest): the layout of a level's data, which the exchange and the I/O copy.
+  Blocks,
+  /// The components of a row of points together: row (j, k) of component 0, of component
+  /// 1, …, then row (j + 1, k). A pass that reads or writes many components of one row at
+  /// a time (the row kernels of UnsplitGodunov) then streams through one contiguous
+  /// stretch instead of one stream per component, which the hardware prefetchers do not
+  /// follow when there are dozens (the solid's 27 primitives and 36 wave values).
+  Rows,
+};
+
 /// Field data: `ncomp` components on the points of a box (cells or faces).
 template <int D>
 class FArray {
  public:
   FArray() = default;
-  FArray(const Box<D>& box, int ncomp, Real init = 0.0) { define(box, ncomp, init); }
+  FArray(const Box<D>& box, int ncomp, Real init = 0.0, FArrayLayout layout = FArrayLayout::Blocks) {
+    define(box, ncomp, init, layout);
+  }
 
-  void define(const Box<D>& box, int ncomp, Real init = 0.0) {
+  void define(const Box<D>& box, int ncomp, Real init = 0.0, FArrayLayout layout = FArrayLayout::Blocks) {
     box_ = box;
     ncomp_ = ncomp;
+    layout_ = layout;
     data_.assign(static_cast<std::size_t>(box.numPts()) * static_cast<std::size_t>(ncomp), init);
   }
 
@@ -178,16 +194,17 @@ class FArray {
   /// Makes this a scratch array of `ncomp` components on `box` without clearing it: moved
   /// there (rebox) when it has that shape, defined otherwise. The caller writes every
   /// value it reads (the values left are the last box's).
-  void reshape(const Box<D>& box, int ncomp) {
-    if (box_ == box && ncomp_ == ncomp) return;
-    if (ncomp_ == ncomp && box_.size() == box.size() && box_.type() == box.type())
+  void reshape(const Box<D>& box, int ncomp, FArrayLayout layout = FArrayLayout::Blocks) {
+    if (box_ == box && ncomp_ == ncomp && layout_ == layout) return;
+    if (ncomp_ == ncomp && layout_ == layout && box_.size() == box.size() && box_.type() == box.type())
       rebox(box);
     else
-      define(box, ncomp);
+      define(box, ncomp, 0.0, layout);
   }
 
   const Box<D>& box() const { return box_; }
   int nComp() const { return ncomp_; }
+  FArrayLayout layout() const { return layout_; }
   std::size_t size() const { return data_.size(); }
   Real* data() { return data_.data(); }
   const Real* data() const { return data_.data(); }
@@ -226,14 +243,14 @@ class FArray {
       forEachCell(r, [&](int i, int j, int k) { d(i, j, k, dc + n) = s(i, j, k, sc + n); });
   }
 
-  /// Linear index of (p, n) in the storage.
+  /// Linear index of (p, n) in the storage (the views' strides).
   std::size_t offset(const IntVect<D>& p, int n) const {
-    std::size_t off = 0, stride = 1;
-    for (int d = 0; d < D; ++d) {
-      off += static_cast<std::size_t>(p[d] - box_.lo(d)) * stride;
-      stride *= static_cast<std::size_t>(box_.size(d));
-    }
-    return off + static_cast<std::size_t>(n) * stride;
+    int q[3] = {0, 0, 0}, lo[3], hi[3];
+    for (int d = 0; d < D; ++d) q[d] = p[d];
+    boxBounds3(box_, lo, hi);
+    const Strides st = strides(lo, hi);
+    return static_cast<std::size_t>((q[0] - lo[0]) + (q[1] - lo[1]) * st.sj + (q[2] - lo[2]) * st.sk +
+                                    static_cast<std::ptrdiff_t>(n) * st.sn);
   }
 
  private:
@@ -247,21 +264,32 @@ class FArray {
   }
 #endif
 
+  struct Strides {
+    std::ptrdiff_t sj, sk, sn;
+  };
+  /// The strides of j, k and the component for the padded bounds lo, hi (FArrayLayout).
+  Strides strides(const int lo[3], const int hi[3]) const {
+    const std::ptrdiff_t nx = hi[0] - lo[0] + 1, ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
+    if (layout_ == FArrayLayout::Rows) return {nx * ncomp_, nx * ncomp_ * ny, nx};
+    return {nx, nx * ny, nx * ny * nz};
+  }
+
   template <typename T>
   ArrayView<T> makeView(T* p) const {
     ArrayView<T> a;
     a.p = p;
     boxBounds3(box_, a.lo, a.hi);
-    const std::ptrdiff_t nx = a.hi[0] - a.lo[0] + 1, ny = a.hi[1] - a.lo[1] + 1, nz = a.hi[2] - a.lo[2] + 1;
-    a.sj = nx;
-    a.sk = nx * ny;
-    a.sn = nx * ny * nz;
+    const Strides st = strides(a.lo, a.hi);
+    a.sj = st.sj;
+    a.sk = st.sk;
+    a.sn = st.sn;
     a.ncomp = ncomp_;
     return a;
   }
 
   Box<D> box_;
   int ncomp_ = 0;
+  FArrayLayout layout_ = FArrayLayout::Blocks;
   std::vector<Real> data_;
 };
 

@@ -101,23 +101,26 @@ void UnsplitGodunov<D, Physics>::Workspace::define(const Box<D>& v) {
   valid = v;
   const Box<D> g = grow(v, Physics::kGhost);
   const Box<D> c1 = grow(v, 1);
-  q.define(g, NPr);
-  a.define(g, std::max(Physics::kNumAux, 1));
+  // The passes read and write these row by row, many components of a row at a time: the
+  // components of a row lie together (FArrayLayout::Rows).
+  constexpr FArrayLayout rows = FArrayLayout::Rows;
+  q.define(g, NPr, 0.0, rows);
+  a.define(g, std::max(Physics::kNumAux, 1), 0.0, rows);
   chi.define(c1, 1, 1.0);
-  U0.define(v, NCo);
+  U0.define(v, NCo, 0.0, rows);
   for (int d = 0; d < D; ++d) {
-    qm[d].define(c1, NPr);
-    qp[d].define(c1, NPr);
-    fPred[d].define(surroundingNodes(c1, d), NCo);
+    qm[d].define(c1, NPr, 0.0, rows);
+    qp[d].define(c1, NPr, 0.0, rows);
+    fPred[d].define(surroundingNodes(c1, d), NCo, 0.0, rows);
     if (NT > 0) {  // written by the tracing before the corrections read them
-      tm[d].define(c1, NT);
-      tp[d].define(c1, NT);
+      tm[d].define(c1, NT, 0.0, rows);
+      tp[d].define(c1, NT, 0.0, rows);
     }
   }
   if (D == 3)
     for (int d = 0; d < 3; ++d)
       for (int e = 0; e < 3; ++e)
-        if (e != d) fSec[detail::pairIndex(d, e)].define(surroundingNodes(c1, d), NCo);
+        if (e != d) fSec[detail::pairIndex(d, e)].define(surroundingNodes(c1, d), NCo, 0.0, rows);
 }
 
 template <int D, class Physics>

@@ -1,6 +1,9 @@
 // Unit tests of the box calculus (IntVect, Box) and of FArray views.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <vector>
+
 #include "grid/Box.hpp"
 #include "grid/FArray.hpp"
 
@@ -112,6 +115,43 @@ TEST_CASE("FArray: Fortran order, component-major, views", "[grid][farray]") {
   FArray<1> g(Box<1>({-2}, {2}), 1);
   g.view()(-2, 0, 0) = 5;
   CHECK(g.data()[0] == 5);
+}
+
+TEST_CASE("FArray: the Rows layout keeps a row's components together", "[grid][farray]") {
+  const Box<3> b({1, 2, 3}, {4, 4, 4});
+  FArray<3> f(b, 2, 0.0, FArrayLayout::Rows);
+  CHECK(f.layout() == FArrayLayout::Rows);
+  const View v = f.view();
+  forEachCell(b, [&](int i, int j, int k) {
+    v(i, j, k, 0) = i + 10 * j + 100 * k;
+    v(i, j, k, 1) = -(i + 10 * j + 100 * k);
+  });
+  // i the unit stride, then the component (a row of 4), then j, then k.
+  CHECK(v.sn == 4);
+  CHECK(v.sj == 8);
+  CHECK(v.sk == 24);
+  CHECK(f.data()[0] == 1 + 20 + 300);
+  CHECK(f.data()[1] == 2 + 20 + 300);
+  CHECK(f.data()[4] == -(1 + 20 + 300));
+  CHECK(f.data()[8] == 1 + 30 + 300);
+  CHECK(f.data()[24] == 1 + 20 + 400);
+  // The element accessor and the view agree; every point and component has its own slot.
+  std::vector<int> hits(f.size(), 0);
+  forEachCell(b, [&](int i, int j, int k) {
+    for (int n = 0; n < 2; ++n) {
+      CHECK(&v(i, j, k, n) == &f(IntVect<3>{i, j, k}, n));
+      ++hits[static_cast<std::size_t>(&v(i, j, k, n) - f.data())];
+    }
+  });
+  CHECK(std::count(hits.begin(), hits.end(), 1) == static_cast<long>(f.size()));
+  // A copy between the layouts moves values, not slots; reshape keeps the layout.
+  FArray<3> g(b, 2);
+  g.copy(f, b, 0, 0, 2);
+  forEachCell(b, [&](int i, int j, int k) { CHECK(g.view()(i, j, k, 1) == -(i + 10 * j + 100 * k)); });
+  f.reshape(shift(b, IntVect<3>{1, 0, 0}), 2, FArrayLayout::Rows);
+  CHECK(f.data()[4] == -(1 + 20 + 300));  // moved, not redefined
+  f.reshape(b, 2);
+  CHECK(f.layout() == FArrayLayout::Blocks);
 }
 
 TEST_CASE("FArray: copy on a region", "[grid][farray]") {
