@@ -128,7 +128,7 @@ std::vector<Parity> SolidPhysics::carriedParities() {
 }
 
 // Steps 2–3 of sources (eqs. 118–120, §6.2.3) on one cell.
-bool SolidPhysics::returnToYield(View U, int i, int j, int k, YieldReturn* change) const {
+bool SolidPhysics::returnToYield(View U, int i, int j, int k, YieldReturn* change, bool inside) const {
   bool ok;
   materials::SolidState s = detail::stateOf(U, i, j, k, ok);
   if (!ok) return false;
@@ -139,11 +139,14 @@ bool SolidPhysics::returnToYield(View U, int i, int j, int k, YieldReturn* chang
   const Real dF = s.Fp.determinant();
   if (dF > 0) s.Fp /= std::cbrt(dF);
   materials::PlasticReturn r;
-  try {
-    r = model_->plasticReturn(s);
-  } catch (const RunError& e) {
-    throw RunError(fmt::format("solid: plastic return failed in cell ({}, {}, {}): {}", i, j, k, e.what()),
-                   cellSite("solid", i, j, k, detail::describe(s)));
+  r.state = s;  // inside the yield surface: the return is the identity (plasticReturn's own early exit)
+  if (!inside) {
+    try {
+      r = model_->plasticReturn(s);
+    } catch (const RunError& e) {
+      throw RunError(fmt::format("solid: plastic return failed in cell ({}, {}, {}): {}", i, j, k, e.what()),
+                     cellSite("solid", i, j, k, detail::describe(s)));
+    }
   }
   // Step 3. ρFᵖ and ρκ stored (g is the trial's).
   for (int c = 0; c < 9; ++c) U(i, j, k, UFP + c) = s.rho * r.state.Fp.data()[c];
@@ -269,22 +272,43 @@ void tracedTractionLanes(const materials::ElasticPlasticSolid& m, int d, const R
 
 void SolidPhysics::tracedTractionRow(int d, int n, const hydro::RowsIn<kNumPrim>& q,
                                      const hydro::RowsOut<3>& t) const {
-  int i0 = 0;
-  if (!opt_.returnCorrectedStates) {  // (a plastic return is an iteration: one by one)
-    constexpr int w = static_cast<int>(RealLanes::size());
-    for (; i0 + w <= n; i0 += w) {
-      RealLanes qi[kNumPrim], ti[3];
-      for (int c = 0; c < kNumPrim; ++c) qi[c].copy_from(q[c] + i0, stdx::element_aligned);
-      tracedTractionLanes(*model_, d, qi, ti);
-      for (int c = 0; c < 3; ++c) ti[c].copy_to(t[c] + i0, stdx::element_aligned);
-    }
-  }
-  for (int i = i0; i < n; ++i) {
+  auto one = [&](int i) {
     Real qi[kNumPrim], ti[3];
     for (int c = 0; c < kNumPrim; ++c) qi[c] = q[c][i];
     tracedTraction(d, qi, ti);
     for (int c = 0; c < 3; ++c) t[c][i] = ti[c];
+  };
+  if (opt_.returnCorrectedStates) {  // (a plastic return is an iteration: one by one)
+    for (int i = 0; i < n; ++i) one(i);
+    return;
   }
+  detail::forEachGroupOfRow(n, detail::RowTail::Overlap, [&](int i0) {
+    RealLanes qi[kNumPrim], ti[3];
+    for (int c = 0; c < kNumPrim; ++c) qi[c].copy_from(q[c] + i0, stdx::element_aligned);
+    tracedTractionLanes(*model_, d, qi, ti);
+    for (int c = 0; c < 3; ++c) ti[c].copy_to(t[c] + i0, stdx::element_aligned);
+    return true;
+  }, one);
+}
+
+bool SolidPhysics::allInsideYieldLanes(const Real* u, std::ptrdiff_t su) const {
+  RealLanes U[kNumCons];
+  for (int c = 0; c < kNumCons; ++c) U[c].copy_from(u + c * su, stdx::element_aligned);
+  materials::SolidStateLanes s;
+  Mat3Lanes sigma;
+  if (!stdx::all_of(stressOfConservedLanes(*model_, U, s, sigma))) return false;
+  // The von Mises stress sqrt(3/2 ‖dev σ‖²) against the flow stress Y(κ) (eq. 118).
+  const RealLanes p = (sigma(0, 0) + sigma(1, 1) + sigma(2, 2)) * (1.0 / 3.0);
+  RealLanes dd = 0.0;
+  for (int b = 0; b < 3; ++b)
+    for (int a = 0; a < 3; ++a) {
+      const RealLanes e = a == b ? sigma(a, b) - p : sigma(a, b);
+      dd += e * e;
+    }
+  const RealLanes vonMises = stdx::sqrt(1.5 * dd);
+  RealLanes Y;
+  for (std::size_t l = 0; l < RealLanes::size(); ++l) Y[l] = model_->flowStress(s.kappa[l]);
+  return stdx::all_of(vonMises < (1.0 - kYieldMargin) * Y);
 }
 
 bool SolidPhysics::primitiveLanes(const Real* u, std::ptrdiff_t su, Real* q, std::ptrdiff_t sq, Real* a,
@@ -408,15 +432,10 @@ void SolidPhysics::correctLanes(int d, int i, const hydro::RowsIn<kNumPrim>& q, 
 
 void SolidPhysics::correctRows(int d, int n, const hydro::RowsIn<kNumPrim>& q, const Real* const* t,
                                const hydro::RowsIn<kNumCons>& dU, const hydro::RowsOut<kNumPrim>& qOut) const {
-  // Whole groups of states in SIMD lanes (bit for bit the loop below: a unit test), the
-  // rest one by one; all one by one where a state beyond the yield surface is returned
-  // first (a plastic return is an iteration).
-  int i0 = 0;
-  if (!opt_.returnCorrectedStates) {
-    constexpr int w = static_cast<int>(RealLanes::size());
-    for (; i0 + w <= n; i0 += w) correctLanes(d, i0, q, t, dU, qOut);
-  }
-  for (int i = i0; i < n; ++i) {
+  // Groups of states in SIMD lanes (bit for bit the one-by-one path: a unit test), the
+  // states of a row shorter than a group one by one; all one by one where a state beyond
+  // the yield surface is returned first (a plastic return is an iteration).
+  auto one = [&](int i) {
     Real qi[kNumPrim], U[kNumCons];
     for (int c = 0; c < kNumPrim; ++c) qi[c] = q[c][i];
     // Step 1. U of the traced state plus the transverse increments (eqs. 56, 58).
@@ -454,7 +473,15 @@ void SolidPhysics::correctRows(int d, int n, const hydro::RowsIn<kNumPrim>& q, c
       }
     }
     for (int c = 0; c < kNumPrim; ++c) qOut[c][i] = ok ? out[c] : qi[c];
+  };
+  if (opt_.returnCorrectedStates) {
+    for (int i = 0; i < n; ++i) one(i);
+    return;
   }
+  detail::forEachGroupOfRow(n, detail::RowTail::Overlap, [&](int i0) {
+    correctLanes(d, i0, q, t, dU, qOut);
+    return true;
+  }, one);
 }
 
 namespace {
@@ -540,11 +567,12 @@ void fluxLanes(int d, int i, const hydro::RowsIn<kNumPrim>& qL, const hydro::Row
 void SolidPhysics::fluxRow(int d, int n, const hydro::RowsIn<kNumPrim>& qL, const hydro::RowsIn<kNumAux>& aL,
                            const hydro::RowsIn<kNumPrim>& qR, const hydro::RowsIn<kNumAux>& aR,
                            const hydro::RowsOut<kNumCons>& F) const {
-  // Groups of faces in SIMD lanes, the rest one lane at a time (the same code).
-  constexpr int w = static_cast<int>(RealLanes::size());
-  int i = 0;
-  for (; i + w <= n; i += w) fluxLanes<RealLanes>(d, i, qL, aL, qR, aR, F);
-  for (; i < n; ++i) fluxLanes<stdx::fixed_size_simd<Real, 1>>(d, i, qL, aL, qR, aR, F);
+  // Groups of faces in SIMD lanes (detail::forEachGroupOfRow), the faces of a row shorter
+  // than a group one lane at a time (the same code).
+  detail::forEachGroupOfRow(n, detail::RowTail::Overlap, [&](int i) {
+    fluxLanes<RealLanes>(d, i, qL, aL, qR, aR, F);
+    return true;
+  }, [&](int i) { fluxLanes<stdx::fixed_size_simd<Real, 1>>(d, i, qL, aL, qR, aR, F); });
 }
 
 }  // namespace cesf::solid

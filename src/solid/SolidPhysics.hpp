@@ -184,11 +184,22 @@ class SolidPhysics {
   /// plastic return (eqs. 118–120) with ρ, v, 𝓔 and g kept; ρFᵖ and ρκ stored. Returns
   /// false (U untouched) for a cell whose conserved state is not a valid one (the next
   /// primitives() report it). `change`, if given, receives Fᵖ and κ before and after.
+  /// `inside`: the caller knows the state lies inside the yield surface
+  /// (allInsideYieldLanes), whose return is the identity, so it is not computed.
   struct YieldReturn {
     materials::Mat3 FpTrial, Fp;
     Real kappaTrial = 0, kappa = 0;
   };
-  bool returnToYield(View U, int i, int j, int k, YieldReturn* change = nullptr) const;
+  bool returnToYield(View U, int i, int j, int k, YieldReturn* change = nullptr, bool inside = false) const;
+  /// Whether each of the |RealLanes| cells whose conserved states start at u (component
+  /// stride su) is valid and lies inside the yield surface by more than kYieldMargin of
+  /// its flow stress: the von Mises stress of the model's σ (eq. 101) below
+  /// (1 − kYieldMargin) Y(κ) (eq. 118), the test of the plastic return by another route —
+  /// the return's is the deviator of the principal log strains, equal in exact arithmetic,
+  /// each to ≈ 1e-13 of G ε; the margin keeps every state where the two could disagree for
+  /// the return itself.
+  bool allInsideYieldLanes(const Real* u, std::ptrdiff_t su) const;
+  static constexpr Real kYieldMargin = 1e-6;
   /// The stress a face can carry from the state s (SolidOptions::returnCorrectedStates:
   /// s first returned to the yield surface when beyond it, s updated).
   materials::Mat3 faceStress(materials::SolidState& s) const;

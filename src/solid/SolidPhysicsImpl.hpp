@@ -69,23 +69,55 @@ inline SolidWaves wavesOf(int d, const Real* q, std::ptrdiff_t sq, const Real* a
                    loadVec3(a + o * sa, sa), loadMat3(a + (o + 3) * sa, sa));
 }
 
-/// The cells of `cells` row by row: with `grouped`, each run of |materials::RealLanes|
-/// cells of a row by group(i, j, k) (its first cell), which returns false when it has
-/// done nothing (the run is then done by one(i, j, k) cell by cell); the rest of the row,
-/// or every cell without `grouped`, by one.
-template <int D, class Group, class One>
-void forEachCellInGroups(const Box<D>& cells, bool grouped, const Group& group, const One& one) {
+/// What forEachGroupOfRow does with the entries of a row beyond its last whole group.
+enum class RowTail {
+  /// One more group for the last w entries (n − w .. n − 1), overlapping the group before
+  /// it: for passes whose lanes' results depend on their own entries' inputs alone and
+  /// whose outputs are not inputs, so that an entry done twice gets the same values twice
+  /// (one group instead of up to w − 1 entries one by one, which cost about as much as a
+  /// group each).
+  Overlap,
+  /// One by one (a pass that updates its entries in place).
+  OneByOne,
+};
+
+/// The entries 0 .. n − 1 of a row in groups of w = |materials::RealLanes|: group(i) for
+/// i = 0, w, 2w, …, and the rest as `tail` says; group returns false when it has done
+/// nothing, and its entries are then done by one(i); a row shorter than w is done by one.
+template <class Group, class One>
+void forEachGroupOfRow(int n, RowTail tail, const Group& group, const One& one) {
   constexpr int w = static_cast<int>(materials::RealLanes::size());
+  auto run = [&](int i) {
+    if (!group(i))
+      for (int l = 0; l < w; ++l) one(i + l);
+  };
+  int i = 0;
+  for (; i + w <= n; i += w) run(i);
+  if (i == n) return;
+  if (tail == RowTail::Overlap && n >= w) {
+    run(n - w);
+  } else {
+    for (; i < n; ++i) one(i);
+  }
+}
+
+/// The cells of `cells` row by row: with `grouped`, in groups of |materials::RealLanes|
+/// cells of a row by group(i, j, k) (its first cell) as forEachGroupOfRow takes them
+/// (`tail`), the cells of a group that returns false and of a row shorter than a group
+/// one by one by one(i, j, k); every cell without `grouped` by one.
+template <int D, class Group, class One>
+void forEachCellInGroups(const Box<D>& cells, bool grouped, RowTail tail, const Group& group, const One& one) {
   int lo[3], hi[3];
   boxBounds3(cells, lo, hi);
+  const int n = hi[0] - lo[0] + 1;
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j) {
-      int i = lo[0];
-      if (grouped)
-        for (; i + w - 1 <= hi[0]; i += w)
-          if (!group(i, j, k))
-            for (int l = 0; l < w; ++l) one(i + l, j, k);
-      for (; i <= hi[0]; ++i) one(i, j, k);
+      if (!grouped) {
+        for (int i = lo[0]; i <= hi[0]; ++i) one(i, j, k);
+        continue;
+      }
+      forEachGroupOfRow(
+          n, tail, [&](int i) { return group(lo[0] + i, j, k); }, [&](int i) { one(lo[0] + i, j, k); });
     }
 }
 
@@ -263,7 +295,7 @@ void SolidPhysics::primitives(const Box<D>& cells, ConstView U, View q, View a,
   };
   // Row by row: groups of cells in SIMD lanes (primitiveLanes, bit for bit the cell's
   // path), the rest and any group with a cell to diagnose one by one.
-  detail::forEachCellInGroups(cells, true, [&](int i, int j, int k) {
+  detail::forEachCellInGroups(cells, true, detail::RowTail::Overlap, [&](int i, int j, int k) {
     unsigned waves[materials::RealLanes::size()];
     for (std::size_t l = 0; l < materials::RealLanes::size(); ++l) waves[l] = waveBits(i + int(l), j, k);
     return primitiveLanes(&U(i, j, k, 0), U.sn, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn, D, waves);
@@ -362,7 +394,7 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
   };
   // PLM row by row: groups of cells in SIMD lanes (bit for bit the cell's path), the rest,
   // and any group with a cell whose half-step source is to be added, one by one.
-  detail::forEachCellInGroups(cells, plm, [&](int i, int j, int k) {
+  detail::forEachCellInGroups(cells, plm, detail::RowTail::Overlap, [&](int i, int j, int k) {
     return tracePLMLanes(d, i, j, k, dtdx, q, a, chi, carried, source, qm, qp);
   }, cell);
   // Step 6. The model's traction of each traced state, which its corrections subtract
@@ -429,15 +461,23 @@ template <int D>
 void SolidPhysics::sources(const Box<D>& cells, ConstView /*U0*/, View U1, Real dt, View carried) const {
   // Step 1. det g relaxed toward ρ/ρ₀ (eq. 96): g ← g·(1 + ω(r − 1)), r = (ρ/(ρ₀ det g))^{1/3}.
   relaxDetG(cells, U1);
-  forEachCell(cells, [&](int i, int j, int k) {
+  auto cell = [&](int i, int j, int k, bool inside) {
     YieldReturn r;
-    if (!returnToYield(U1, i, j, k, &r)) return;  // the next primitives() reports the cell
+    if (!returnToYield(U1, i, j, k, &r, inside)) return;  // the next primitives() reports the cell
     // Step 4. The rates h = ΔFᵖ/Δt, K = Δκ/Δt of the return for the next tracing.
     if (carried.p) {
       for (int c = 0; c < 9; ++c) carried(i, j, k, CH + c) = (r.Fp.data()[c] - r.FpTrial.data()[c]) / dt;
       carried(i, j, k, CK) = (r.kappa - r.kappaTrial) / dt;
     }
-  });
+  };
+  // Groups of cells whose states all lie inside the yield surface (allInsideYieldLanes,
+  // in lanes) skip the return's own test (an eigen-decomposition per cell); the others
+  // and the rest of each row cell by cell (in place: no overlapping group).
+  detail::forEachCellInGroups(cells, true, detail::RowTail::OneByOne, [&](int i, int j, int k) {
+    if (!allInsideYieldLanes(&U1(i, j, k, 0), U1.sn)) return false;
+    for (int l = 0; l < static_cast<int>(materials::RealLanes::size()); ++l) cell(i + l, j, k, true);
+    return true;
+  }, [&](int i, int j, int k) { cell(i, j, k, false); });
 }
 
 template <int D>
@@ -484,7 +524,7 @@ Real SolidPhysics::maxRate(const Box<D>& cells, ConstView U, const std::array<Re
   // and the rest one by one.
   std::array<Real, 3> idx{1, 1, 1};
   for (int d = 0; d < D; ++d) idx[d] = dx[d];
-  detail::forEachCellInGroups(cells, true, [&](int i, int j, int k) {
+  detail::forEachCellInGroups(cells, true, detail::RowTail::Overlap, [&](int i, int j, int k) {
     return rateLanes(&U(i, j, k, 0), U.sn, D, idx, rate);
   }, cell);
   return rate;

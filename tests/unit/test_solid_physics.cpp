@@ -1170,3 +1170,108 @@ TEST_CASE("solid: the time step's rate in SIMD lanes is that of the cells one by
   const std::string where = "cell (" + std::to_string(w + 2) + ", 1, 0)";
   CHECK_THROWS_WITH(phys.maxRate<3>(cells, U.constView(), dx), Catch::Contains(where));
 }
+
+namespace {
+/// Copper at rest strained elastically by Fᵉ = I + t E (E symmetric, traceless), Fᵖ = I,
+/// hardened to κ, with no thermal energy.
+materials::SolidState strainedCopper(const materials::ElasticPlasticSolid& model, const Mat3& E, Real t, Real kappa) {
+  materials::SolidState s;
+  s.Fp = Mat3::Identity();
+  s.g = (Mat3::Identity() + t * E).inverse();
+  s.rho = model.referenceDensity() * s.g.determinant();
+  s.v = Vec3::Zero();
+  s.kappa = kappa;
+  s.e = model.energyWithZeroThermal(s.g, s.Fp, s.kappa);
+  return s;
+}
+
+/// The t at which strainedCopper(E, t, κ) reaches the yield surface (eq. 118: the plastic
+/// return's fTrial = 0), by bisection to 1e-14 relative.
+Real yieldScale(const materials::ElasticPlasticSolid& model, const Mat3& E, Real kappa) {
+  Real lo = 0, hi = 0.1;
+  while (hi - lo > 1e-14 * hi) {
+    const Real mid = 0.5 * (lo + hi);
+    (model.plasticReturn(strainedCopper(model, E, mid, kappa)).fTrial > 0 ? hi : lo) = mid;
+  }
+  return lo;
+}
+
+Mat3 randomDeviatoricStrain(std::mt19937& gen) {
+  std::uniform_real_distribution<Real> u(-1, 1);
+  Mat3 E;
+  for (int c = 0; c < 9; ++c) E.data()[c] = u(gen);
+  E = 0.5 * (E + E.transpose()).eval();
+  E -= E.trace() / 3 * Mat3::Identity();
+  return E / E.norm();
+}
+}  // namespace
+
+TEST_CASE("solid: the sources take groups inside the yield surface in SIMD lanes, bit for bit the cells one by one",
+          "[solid]") {
+  // SolidPhysics::sources skips the plastic return's own test for a group of |RealLanes|
+  // cells that allInsideYieldLanes finds inside the yield surface (von Mises of σ below
+  // (1 − 1e-6) Y). (a) It never passes a group with a state the return would move, and it
+  // is not vacuous: groups of states at a relative distance δ from the yield surface along
+  // random strains pass for δ = −1e-3 and fail as soon as one lane has δ ≥ −1e-9 (within
+  // the margin) or lies beyond. (b) On a box whose rows mix groups inside with groups
+  // holding a plastic cell, sources equal, bit for bit (U and the carried rates), the
+  // sources of its columns of one cell (which take the return cell by cell).
+  const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
+  const SolidPhysics phys(model, SolidOptions{});
+  constexpr int w = static_cast<int>(materials::RealLanes::size());
+  std::mt19937 gen(2024);
+  std::uniform_real_distribution<Real> uk(0.0, 0.3);
+  // (a)
+  int passed = 0;
+  for (Real delta : {-1e-3, -1e-5, -1e-9, 1e-9, 1e-3}) {
+    for (int trial = 0; trial < 6; ++trial) {
+      FArray<3> U(Box<3>(IntVect<3>{0, 0, 0}, IntVect<3>{w - 1, 0, 0}), kNumCons);
+      const View Uv = U.view();
+      bool anyMoved = false;
+      for (int l = 0; l < w; ++l) {
+        const Mat3 E = randomDeviatoricStrain(gen);
+        const Real kappa = uk(gen);
+        // one lane at δ, the others well inside
+        const Real t = yieldScale(*model, E, kappa) * (l == trial % w ? 1 + delta : 0.5);
+        const materials::SolidState s = strainedCopper(*model, E, t, kappa);
+        anyMoved = anyMoved || model->plasticReturn(s).plastic;
+        storeConservedAt(phys, s, Uv, l, 0, 0);
+      }
+      const bool inside = phys.allInsideYieldLanes(&Uv(0, 0, 0, 0), Uv.sn);
+      INFO("delta " << delta << " trial " << trial);
+      if (anyMoved) CHECK_FALSE(inside);
+      if (delta == -1e-3) CHECK(inside);
+      if (delta >= -1e-9) CHECK_FALSE(inside);
+      passed += inside;
+    }
+  }
+  CHECK(passed >= 6);
+  // (b)
+  const Box<3> cells(IntVect<3>{0, 0, 0}, IntVect<3>{2 * w + 3, 2, 1});
+  FArray<3> U(cells, kNumCons), carried(cells, kNumSolidCarried);
+  const View Uv = U.view();
+  int plastic = 0;
+  forEachCell(cells, [&](int i, int j, int k) {
+    const Mat3 E = randomDeviatoricStrain(gen);
+    const Real kappa = uk(gen);
+    const bool beyond = (i + 3 * j + 5 * k) % 11 == 0;  // some groups with a plastic cell, some without
+    const materials::SolidState s = strainedCopper(*model, E, yieldScale(*model, E, kappa) * (beyond ? 1.5 : 0.7), kappa);
+    plastic += model->plasticReturn(s).plastic;
+    storeConservedAt(phys, s, Uv, i, j, k);
+  });
+  REQUIRE(plastic > 0);
+  FArray<3> Ucols(cells, kNumCons), carriedCols(cells, kNumSolidCarried);
+  Ucols.copy(U, cells, 0, 0, kNumCons);
+  const Real dt = 1e-3;
+  phys.sources<3>(cells, U.constView(), U.view(), dt, carried.view());
+  for (int i = cells.lo(0); i <= cells.hi(0); ++i) {
+    const Box<3> col(IntVect<3>{i, cells.lo(1), cells.lo(2)}, IntVect<3>{i, cells.hi(1), cells.hi(2)});
+    phys.sources<3>(col, Ucols.constView(), Ucols.view(), dt, carriedCols.view());
+  }
+  CHECK(std::memcmp(U.data(), Ucols.data(), U.size() * sizeof(Real)) == 0);
+  CHECK(std::memcmp(carried.data(), carriedCols.data(), carried.size() * sizeof(Real)) == 0);
+  // and the plastic cells did flow (the comparison is not of two untouched boxes)
+  int flowed = 0;
+  forEachCell(cells, [&](int i, int j, int k) { flowed += carried.view()(i, j, k, CK) != 0; });
+  CHECK(flowed == plastic);
+}
