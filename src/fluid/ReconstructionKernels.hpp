@@ -60,7 +60,7 @@ inline Real vanLeer(Real dl, Real dr) {
 }
 /// vanLeer lane by lane (SIMD lanes of Real: the same operations in each lane).
 template <class Abi>
-stdx::simd<Real, Abi> vanLeer(const stdx::simd<Real, Abi>& dl, const stdx::simd<Real, Abi>& dr) {
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> vanLeer(const stdx::simd<Real, Abi>& dl, const stdx::simd<Real, Abi>& dr) {
   using V = stdx::simd<Real, Abi>;
   auto vmaxL = [](const V& a, const V& b) { V r = b; stdx::where(a > b, r) = a; return r; };
   auto vminL = [](const V& a, const V& b) { V r = b; stdx::where(a < b, r) = a; return r; };
@@ -77,7 +77,7 @@ inline Real minmod(Real dl, Real dr) {
 }
 /// minmod lane by lane.
 template <class Abi>
-stdx::simd<Real, Abi> minmod(const stdx::simd<Real, Abi>& dl, const stdx::simd<Real, Abi>& dr) {
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> minmod(const stdx::simd<Real, Abi>& dl, const stdx::simd<Real, Abi>& dr) {
   using V = stdx::simd<Real, Abi>;
   auto vmaxL = [](const V& a, const V& b) { V r = b; stdx::where(a > b, r) = a; return r; };
   auto vminL = [](const V& a, const V& b) { V r = b; stdx::where(a < b, r) = a; return r; };
@@ -211,6 +211,117 @@ inline Real averageLow(Real a, Real b, Real q6, Real s) {
 }
 /// Eq. (72c): q6 = 6 (q − (a + b)/2).
 inline Real q6of(Real q, Real a, Real b) { return 6 * (q - Real(0.5) * (a + b)); }
+
+/// The lane forms of faceValue, parabolaEdges, limitedSecond, faceValueCS,
+/// parabolaEdgesCS, averageHigh, averageLow and q6of (SIMD lanes of Real, for the
+/// solid's PPM tracing in lanes): lane by lane the operations of the function of the same
+/// name on the same values, its branches as masks (both sides computed, one kept), so a
+/// lane's result is bit for bit the double function's (unit test of the solid's tracing).
+namespace lanes {
+template <class Abi>
+using V = stdx::simd<Real, Abi>;
+template <class Abi>
+[[gnu::always_inline]] inline V<Abi> choose(const typename V<Abi>::mask_type& m, const V<Abi>& a, const V<Abi>& b) {
+  V<Abi> r = b;
+  stdx::where(m, r) = a;
+  return r;
+}
+template <class Abi>
+[[gnu::always_inline]] inline V<Abi> vminL(const V<Abi>& a, const V<Abi>& b) {
+  return choose(a < b, a, b);
+}
+}  // namespace lanes
+
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> faceValue(const stdx::simd<Real, Abi>& qa, const stdx::simd<Real, Abi>& qb,
+                                const stdx::simd<Real, Abi>& sa, const stdx::simd<Real, Abi>& sb) {
+  constexpr Real sixth = Real(1) / 6;
+  return qa + Real(0.5) * (qb - qa) - sixth * (sb - sa);
+}
+
+template <class Abi>
+[[gnu::always_inline]] inline void parabolaEdges(const stdx::simd<Real, Abi>& q, const stdx::simd<Real, Abi>& fa, const stdx::simd<Real, Abi>& fb,
+                   const stdx::simd<Real, Abi>& chi, stdx::simd<Real, Abi>& a, stdx::simd<Real, Abi>& b) {
+  using lanes::choose;
+  using V = stdx::simd<Real, Abi>;
+  const V dq = fb - fa, m = q - Real(0.5) * (fa + fb);
+  const V dm = dq * m, d26 = dq * dq / 6;
+  V lo = choose(dm - d26 > 0, 3 * q - 2 * fb, fa);   // selGt0: x > 0 (−0 is not)
+  V hi = choose(-d26 - dm > 0, 3 * q - 2 * fa, fb);
+  const V ext = (fb - q) * (q - fa);
+  lo = choose(ext <= 0, q, lo);                       // selLe0: x <= 0 (−0 is)
+  hi = choose(ext <= 0, q, hi);
+  a = chi * lo + (1 - chi) * q;
+  b = chi * hi + (1 - chi) * q;
+}
+
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> limitedSecond(const stdx::simd<Real, Abi>& d, const stdx::simd<Real, Abi>& l,
+                                    const stdx::simd<Real, Abi>& r) {
+  using lanes::vminL;
+  using V = stdx::simd<Real, Abi>;
+  const auto same = (d > 0 && l > 0 && r > 0) || (d < 0 && l < 0 && r < 0);
+  return lanes::choose(same, stdx::copysign(vminL(stdx::abs(d), kCSRatio * vminL(stdx::abs(l), stdx::abs(r))), d),
+                       V(Real(0)));
+}
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> limitedSecond(const stdx::simd<Real, Abi>& d, const stdx::simd<Real, Abi>& c,
+                                    const stdx::simd<Real, Abi>& l, const stdx::simd<Real, Abi>& r) {
+  using lanes::vminL;
+  using V = stdx::simd<Real, Abi>;
+  const auto pos = d > 0 && c > 0 && l > 0 && r > 0, neg = d < 0 && c < 0 && l < 0 && r < 0;
+  return lanes::choose(
+      pos || neg,
+      stdx::copysign(vminL(stdx::abs(d), kCSRatio * vminL(stdx::abs(c), vminL(stdx::abs(l), stdx::abs(r)))), d),
+      V(Real(0)));
+}
+
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> faceValueCS(const stdx::simd<Real, Abi>& qa, const stdx::simd<Real, Abi>& qb,
+                                  const stdx::simd<Real, Abi>& qc, const stdx::simd<Real, Abi>& qd) {
+  using V = stdx::simd<Real, Abi>;
+  const V f = Real(7.0 / 12.0) * (qb + qc) - Real(1.0 / 12.0) * (qa + qd);
+  const V d2 = limitedSecond(V(3 * (qb - 2 * f + qc)), V(qa - 2 * qb + qc), V(qb - 2 * qc + qd));
+  return lanes::choose((f - qb) * (qc - f) >= 0, f, V(Real(0.5) * (qb + qc) - d2 / 6));
+}
+
+template <class Abi>
+[[gnu::always_inline]] inline void parabolaEdgesCS(const stdx::simd<Real, Abi>* q5, const stdx::simd<Real, Abi>& fa,
+                     const stdx::simd<Real, Abi>& fb, const stdx::simd<Real, Abi>& chi, stdx::simd<Real, Abi>& a,
+                     stdx::simd<Real, Abi>& b) {
+  using lanes::choose;
+  using V = stdx::simd<Real, Abi>;
+  const V q = q5[2];
+  const V dm = q - fa, dp = fb - q;
+  const auto extremum = dm * dp <= 0 || (q5[3] - q) * (q - q5[1]) <= 0;
+  // Step 1 (extremum lanes). The curvature limited, the parabola's shape kept.
+  const V d2 = 6 * (fa + fb) - 12 * q;
+  const V lim = limitedSecond(d2, V(q5[1] - 2 * q + q5[3]), V(q5[0] - 2 * q5[1] + q), V(q - 2 * q5[3] + q5[4]));
+  const V r = choose(d2 != 0, V(lim / d2), V(Real(0)));
+  // Step 2 (monotone lanes). No edge farther from q_i than twice the other.
+  const V hiM = choose(stdx::abs(dp) >= 2 * stdx::abs(dm), V(q + 2 * dm), fb);
+  const V loM = choose(stdx::abs(dm) >= 2 * stdx::abs(dp), V(q - 2 * dp), fa);
+  const V lo = choose(extremum, V(q - r * dm), loM), hi = choose(extremum, V(q + r * dp), hiM);
+  // Step 3. Eq. (70).
+  a = chi * lo + (1 - chi) * q;
+  b = chi * hi + (1 - chi) * q;
+}
+
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> averageHigh(const stdx::simd<Real, Abi>& a, const stdx::simd<Real, Abi>& b,
+                                  const stdx::simd<Real, Abi>& q6, const stdx::simd<Real, Abi>& s) {
+  return b - Real(0.5) * s * ((b - a) - q6 * (1 - Real(2.0 / 3.0) * s));
+}
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> averageLow(const stdx::simd<Real, Abi>& a, const stdx::simd<Real, Abi>& b,
+                                 const stdx::simd<Real, Abi>& q6, const stdx::simd<Real, Abi>& s) {
+  return a + Real(0.5) * s * ((b - a) + q6 * (1 - Real(2.0 / 3.0) * s));
+}
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> q6of(const stdx::simd<Real, Abi>& q, const stdx::simd<Real, Abi>& a,
+                           const stdx::simd<Real, Abi>& b) {
+  return 6 * (q - Real(0.5) * (a + b));
+}
 
 /// Rows of one traced row of cells: for each component n the cell values q[n], and
 /// the (limited) edges a[n] (low face) and b[n] (high face) for PPM or the slopes

@@ -260,11 +260,12 @@ class SolidPhysics {
   /// primitiveLanes), folded into rate; false (rate untouched) when a cell is one maxRate
   /// must diagnose.
   bool rateLanes(const Real* u, std::ptrdiff_t su, int dims, const std::array<Real, 3>& dx, Real& rate) const;
-  /// trace's PLM for direction d on the cells (i + l, j, k), l < |materials::RealLanes|,
-  /// one in each SIMD lane, bit for bit the cell's path; false (nothing written) when the
-  /// half-step source is on and a cell of the group flowed (the source is cell by cell).
-  bool tracePLMLanes(int d, int i, int j, int k, Real dtdx, ConstView q, ConstView a, ConstView chi,
-                     ConstView carried, bool source, View qm, View qp) const;
+  /// trace's PLM or PPM for direction d on the cells (i + l, j, k), l <
+  /// |materials::RealLanes|, one in each SIMD lane, bit for bit the cell's path; false
+  /// (nothing written) when the half-step source is on and a cell of the group flowed
+  /// (the source is cell by cell).
+  bool traceLanes(int d, int i, int j, int k, Real dtdx, ConstView q, ConstView a, ConstView chi,
+                  ConstView carried, bool source, View qm, View qp) const;
   /// correctRows on the faces i .. i + |materials::RealLanes| − 1, one state in each SIMD
   /// lane: the same operations on the same values (bit for bit the loop), the refusals as
   /// masks (the model's through ElasticPlasticSolid::stress of lanes).

@@ -173,9 +173,10 @@ auto admissiblePrimitive(const T* q) {
 
 /// The PPM face states of one cell in direction d (eqs. 64–73 with the tracing of eqs.
 /// 89–90), in the characteristic variables of eq. (138) with the cell's eigenvectors.
-/// `gather(o, out)` writes the primitive vector (with σ e_d) of the cell o steps along d
-/// (o = ±1, ±2); q0 is the cell's own, w its waves, chi its flattening coefficient; lo
-/// and hi receive the states at the low and high faces.
+/// qs[2 + o] is the primitive vector (with σ e_d) of the cell o steps along d (o = −2 ..
+/// 2; qs[2] the cell's own), w its waves, chi its flattening coefficient; lo and hi
+/// receive the states at the low and high faces. T = Real, or SIMD lanes (one cell a
+/// lane: the waves moving toward a face are then a mask, the same values kept).
 ///
 /// Eq. (89) with the reference state R: at the high face R is the average (90b) of the
 /// parabola over the last (v_n + λ_ac,0)Δt/Δx of the cell when that fastest speed is
@@ -187,64 +188,62 @@ auto admissiblePrimitive(const T* q) {
 /// false as the fluid's (face values (66) of MC-limited slopes, the limiter (69)), else
 /// by the limiter of Colella & Sekora (2008) (ReconstructionKernels.hpp); then the
 /// flattening (70).
-template <class Gather>
-inline void tracePPM(Real dtdx, const Gather& gather, const Real* q0, const SolidWaves& w, Real chi,
-                     bool extremumPreserving, Real* lo, Real* hi) {
+template <class T>
+inline void tracePPM(Real dtdx, const T (*qs)[kNumPrim], const BasicSolidWaves<T>& w, const T& chi,
+                     bool extremumPreserving, T* lo, T* hi) {
   using namespace fluid::recon;
-  // Step 1. The cells c−2 .. c+2.
-  Real qs[5][kNumPrim];
-  for (int o = -2; o <= 2; ++o) {
-    if (o == 0) {
-      for (int c = 0; c < kNumPrim; ++c) qs[2][c] = q0[c];
-    } else {
-      gather(o, qs[o + 2]);
-    }
-  }
+  // Step 1. The cells c−2 .. c+2 are qs[0 .. 4].
+  const T* q0 = qs[2];
   // Step 2. The face values at c ∓ ½, the limited and flattened parabola with edges A
   // (low) and B (high), and its q6 (72c).
-  Real A[kNumPrim], B[kNumPrim], Q6[kNumPrim];
+  T A[kNumPrim], B[kNumPrim], Q6[kNumPrim];
   if (extremumPreserving) {
     for (int c = 0; c < kNumPrim; ++c) {
-      const Real q5[5] = {qs[0][c], qs[1][c], qs[2][c], qs[3][c], qs[4][c]};
-      const Real fl = faceValueCS(q5[0], q5[1], q5[2], q5[3]), fh = faceValueCS(q5[1], q5[2], q5[3], q5[4]);
+      const T q5[5] = {qs[0][c], qs[1][c], qs[2][c], qs[3][c], qs[4][c]};
+      const T fl = faceValueCS(q5[0], q5[1], q5[2], q5[3]), fh = faceValueCS(q5[1], q5[2], q5[3], q5[4]);
       parabolaEdgesCS(q5, fl, fh, chi, A[c], B[c]);
     }
   } else {
     // The limited slopes (eqs. 64–65) of c−1, c, c+1, the face values (66), eq. (69).
     for (int c = 0; c < kNumPrim; ++c) {
-      Real sl[3];
-      for (int m = 0; m < 3; ++m) sl[m] = vanLeer(qs[m + 1][c] - qs[m][c], qs[m + 2][c] - qs[m + 1][c]);
-      const Real fl = faceValue(qs[1][c], qs[2][c], sl[0], sl[1]);
-      const Real fh = faceValue(qs[2][c], qs[3][c], sl[1], sl[2]);
+      T sl[3];
+      for (int m = 0; m < 3; ++m) sl[m] = vanLeer(T(qs[m + 1][c] - qs[m][c]), T(qs[m + 2][c] - qs[m + 1][c]));
+      const T fl = faceValue(qs[1][c], qs[2][c], sl[0], sl[1]);
+      const T fh = faceValue(qs[2][c], qs[3][c], sl[1], sl[2]);
       parabolaEdges(q0[c], fl, fh, chi, A[c], B[c]);
     }
   }
   for (int c = 0; c < kNumPrim; ++c) Q6[c] = q6of(q0[c], A[c], B[c]);
   // Step 3. The seven speeds and the waves of each: group 0 the "0" family (λ = v_n),
   // groups 1 + k the "−" waves, groups 4 + k the "+" waves.
-  const Real speed[7] = {w.vn,          w.vn - w.lam(0), w.vn - w.lam(1), w.vn - w.lam(2),
-                         w.vn + w.lam(0), w.vn + w.lam(1), w.vn + w.lam(2)};
+  const T speed[7] = {w.vn,          w.vn - w.lam(0), w.vn - w.lam(1), w.vn - w.lam(2),
+                      w.vn + w.lam(0), w.vn + w.lam(1), w.vn + w.lam(2)};
   auto waveRange = [](int g, int& j0, int& j1) {
     j0 = g == 0 ? 0 : (g < 4 ? kWaveMinus + g - 1 : kWavePlus + g - 4);
     j1 = g == 0 ? kNumZeroWaves : j0 + 1;
   };
-  // Step 4. One face: R from the fastest wave toward it, then the other waves toward it.
-  auto face = [&](bool high, Real* out) {
+  // Step 4. One face: R from the fastest wave toward it, then the other waves toward it
+  // (a wave that moves away from the face contributes nothing: in lanes, a mask).
+  auto face = [&](bool high, T* out) {
     const int fastest = high ? 4 : 1;
-    auto average = [&](int c, Real lambda) {
-      return high ? averageHigh(A[c], B[c], Q6[c], lambda * dtdx) : averageLow(A[c], B[c], Q6[c], -lambda * dtdx);
+    auto average = [&](int c, const T& lambda) {
+      return high ? averageHigh(A[c], B[c], Q6[c], T(lambda * dtdx)) : averageLow(A[c], B[c], Q6[c], T(-lambda * dtdx));
     };
-    auto toward = [&](Real lambda) { return high ? lambda >= 0 : lambda <= 0; };
-    Real R[kNumPrim];
-    for (int c = 0; c < kNumPrim; ++c) R[c] = toward(speed[fastest]) ? average(c, speed[fastest]) : q0[c];
-    Real acc[kNumWaves] = {}, dq[kNumPrim], al[kNumWaves];
+    auto toward = [&](const T& lambda) { return high ? lambda >= 0.0 : lambda <= 0.0; };
+    T R[kNumPrim];
+    const auto fastestToward = toward(speed[fastest]);
+    for (int c = 0; c < kNumPrim; ++c) R[c] = materials::select(fastestToward, average(c, speed[fastest]), q0[c]);
+    T acc[kNumWaves], dq[kNumPrim], al[kNumWaves];
+    for (T& x : acc) x = 0.0;
     for (int g = 0; g < 7; ++g) {
-      if (g == fastest || !toward(speed[g])) continue;
+      if (g == fastest) continue;
+      const auto m = toward(speed[g]);
+      if (!materials::anyOf(m)) continue;
       for (int c = 0; c < kNumPrim; ++c) dq[c] = R[c] - average(c, speed[g]);
       amplitudes(w, dq, al);
       int j0, j1;
       waveRange(g, j0, j1);
-      for (int j = j0; j < j1; ++j) acc[j] = al[j];
+      for (int j = j0; j < j1; ++j) acc[j] = materials::select(m, al[j], acc[j]);
     }
     synthesize(w, acc, dq);
     for (int c = 0; c < kNumPrim; ++c) out[c] = R[c] - dq[c];
@@ -352,8 +351,16 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
         for (int c = 0; c < kNumSolidCarried; ++c) plasticShock = plasticShock || carried(i, j, k, c) != 0;
       detail::tracePLM(w, q0, ql, qh, chi(i, j, k), plasticShock, dtdx, lo, hi);
     } else if (ppm) {
-      detail::tracePPM(dtdx, gather, q0, detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn),
-                       chi(i, j, k), cs, lo, hi);
+      Real qs[5][kNumPrim];
+      for (int o = -2; o <= 2; ++o) {
+        if (o == 0) {
+          for (int c = 0; c < kNumPrim; ++c) qs[2][c] = q0[c];
+        } else {
+          gather(o, qs[o + 2]);
+        }
+      }
+      detail::tracePPM<Real>(dtdx, qs, detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn), chi(i, j, k),
+                             cs, lo, hi);
     }
     // Step 4. The half-step source of eq. (136): Fᵖ += Δt/2 h, κ += Δt/2 K from the
     // last step's plastic rates, and the traction by b_n Δt/2 (eq. 137, with Φ = 0),
@@ -392,10 +399,10 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       qp(i, j, k, c) = hi[c];
     }
   };
-  // PLM row by row: groups of cells in SIMD lanes (bit for bit the cell's path), the rest,
-  // and any group with a cell whose half-step source is to be added, one by one.
-  detail::forEachCellInGroups(cells, plm, detail::RowTail::Overlap, [&](int i, int j, int k) {
-    return tracePLMLanes(d, i, j, k, dtdx, q, a, chi, carried, source, qm, qp);
+  // PLM and PPM row by row: groups of cells in SIMD lanes (bit for bit the cell's path),
+  // and any group with a cell whose half-step source is to be added one by one.
+  detail::forEachCellInGroups(cells, plm || ppm, detail::RowTail::Overlap, [&](int i, int j, int k) {
+    return traceLanes(d, i, j, k, dtdx, q, a, chi, carried, source, qm, qp);
   }, cell);
   // Step 6. The model's traction of each traced state, which its corrections subtract
   // (row by row: tracedTractionRow takes groups of states in SIMD lanes).
@@ -414,8 +421,8 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       }
 }
 
-inline bool SolidPhysics::tracePLMLanes(int d, int i, int j, int k, Real dtdx, ConstView q, ConstView a,
-                                        ConstView chi, ConstView carried, bool source, View qm, View qp) const {
+inline bool SolidPhysics::traceLanes(int d, int i, int j, int k, Real dtdx, ConstView q, ConstView a,
+                                     ConstView chi, ConstView carried, bool source, View qm, View qp) const {
   using V = materials::RealLanes;
   using M = materials::LaneMask;
   namespace stdx = materials::stdx;
@@ -431,22 +438,31 @@ inline bool SolidPhysics::tracePLMLanes(int d, int i, int j, int k, Real dtdx, C
   if (carried.p)
     for (int c = 0; c < kNumSolidCarried; ++c) flowed = flowed || load(carried, 0, c) != 0.0;
   if (source && stdx::any_of(flowed)) return false;
-  // Step 1. The cells' primitive vectors with σ e_d and their neighbours' along d.
-  V q0[kNumPrim], ql[kNumPrim], qh[kNumPrim];
-  for (int o = -1; o <= 1; ++o) {
-    V* out = o == 0 ? q0 : (o < 0 ? ql : qh);
-    for (int c = 0; c < QSIG; ++c) out[c] = load(q, o, c);
-    for (int c = 0; c < 3; ++c) out[QSIG + c] = load(a, o, ASIG + 3 * d + c);
+  // Step 1. The cells' primitive vectors with σ e_d and their neighbours' along d (±1
+  // for PLM, ±2 for PPM): qs[2 + o].
+  const bool plm = opt_.reconstruction == SolidReconstruction::PLM;
+  const int reach = plm ? 1 : 2;
+  V qs[5][kNumPrim];
+  for (int o = -reach; o <= reach; ++o) {
+    for (int c = 0; c < QSIG; ++c) qs[2 + o][c] = load(q, o, c);
+    for (int c = 0; c < 3; ++c) qs[2 + o][QSIG + c] = load(a, o, ASIG + 3 * d + c);
   }
-  // Steps 2–3 as the cell's path (detail::wavesOf, detail::tracePLM).
+  const V* q0 = qs[2];
+  // Steps 2–3 as the cell's path (detail::wavesOf, detail::tracePLM or detail::tracePPM).
   const int o = AWAVE + 12 * d;
   V lam[3], X[9];
   for (int c = 0; c < 3; ++c) lam[c] = load(a, 0, o + c);
   for (int c = 0; c < 9; ++c) X[c] = load(a, 0, o + 3 + c);
   const BasicSolidWaves<V> w = wavesFromArrays(d, q0[QRHO], q0[QU + d], q0 + QSIG, q0 + QG, lam, X);
-  const M plasticShock = opt_.plasticShockMinmod && carried.p ? flowed && qh[QU + d] < ql[QU + d] : M(false);
   V lo[kNumPrim], hi[kNumPrim];
-  detail::tracePLM(w, q0, ql, qh, load(chi, 0, 0), plasticShock, dtdx, lo, hi);
+  if (plm) {
+    const V* ql = qs[1];
+    const V* qh = qs[3];
+    const M plasticShock = opt_.plasticShockMinmod && carried.p ? flowed && qh[QU + d] < ql[QU + d] : M(false);
+    detail::tracePLM(w, q0, ql, qh, load(chi, 0, 0), plasticShock, dtdx, lo, hi);
+  } else {
+    detail::tracePPM<V>(dtdx, qs, w, load(chi, 0, 0), opt_.reconstruction == SolidReconstruction::PPMCS, lo, hi);
+  }
   // Step 5. The safeguard (detail::admissiblePrimitive): an inadmissible traced state is
   // the cell value.
   for (const auto& [t, out] : {std::pair<const V*, View>{lo, qm}, std::pair<const V*, View>{hi, qp}}) {

@@ -1082,19 +1082,19 @@ TEST_CASE("solid: the primitives in SIMD lanes are those of each cell, bit for b
                     Catch::Contains(where));
 }
 
-TEST_CASE("solid: the PLM tracing in SIMD lanes is that of each cell, bit for bit", "[solid]") {
-  // SolidPhysics::trace with PLM takes a row's cells in groups of |RealLanes|
-  // (tracePLMLanes) and the rest one by one. A cell's traced states depend on its own
-  // and its two neighbours' values only, so tracing the box at once (long rows: lanes)
-  // and column by column (rows of one cell: the cell's path) must give the same bits. On
-  // random copper states, flattening χ in [0, 1], the last step's plastic rates in a
-  // third of the cells (the minmod of a plastic shock where the cell is compressed), in
-  // every direction; with the half-step source off (the flowed cells in lanes too) and
-  // on (a group with a flowed cell is traced cell by cell).
+TEST_CASE("solid: the PLM and PPM tracing in SIMD lanes is that of each cell, bit for bit", "[solid]") {
+  // SolidPhysics::trace with PLM, PPM or PPM-CS takes a row's cells in groups of
+  // |RealLanes| (traceLanes; the rest as one more overlapping group). A cell's traced
+  // states depend on its own and its neighbours' values only (±1, ±2 for PPM), so tracing
+  // the box at once (long rows: lanes) and column by column (rows of one cell: the cell's
+  // path) must give the same bits. On random copper states, flattening χ in [0, 1], the
+  // last step's plastic rates in a third of the cells (the minmod of a plastic shock where
+  // the cell is compressed), in every direction; with the half-step source off (the
+  // flowed cells in lanes too) and on (a group with a flowed cell is traced cell by cell).
   const auto model = std::make_shared<materials::ElasticPlasticSolid>(materials::copperSolid());
   const int w = static_cast<int>(materials::RealLanes::size());
   const Box<3> cells(IntVect<3>{0, 0, 0}, IntVect<3>{3 * w + 1, 1, 1});
-  const Box<3> grown = grow(cells, 1);
+  const Box<3> grown = grow(cells, 2);
   FArray<3> U(grown, kNumCons), q(grown, kNumPrim), a(grown, SolidPhysics::kNumAux), chi(grown, 1),
       carried(grown, kNumSolidCarried);
   std::mt19937 gen(43);
@@ -1107,9 +1107,12 @@ TEST_CASE("solid: the PLM tracing in SIMD lanes is that of each cell, bit for bi
     const bool flowed = u(gen) < 1.0 / 3;
     for (int c = 0; c < kNumSolidCarried; ++c) cv(i, j, k, c) = flowed ? 0.01 * (u(gen) - 0.5) : 0.0;
   });
-  for (const bool source : {false, true}) {
+  for (const auto [recon, source] : {std::pair{SolidReconstruction::PLM, false}, std::pair{SolidReconstruction::PLM, true},
+                                      std::pair{SolidReconstruction::PPM, false}, std::pair{SolidReconstruction::PPM, true},
+                                      std::pair{SolidReconstruction::PPMCS, false},
+                                      std::pair{SolidReconstruction::PPMCS, true}}) {
     SolidOptions opt;
-    opt.reconstruction = SolidReconstruction::PLM;
+    opt.reconstruction = recon;
     opt.traceSource = source;
     const SolidPhysics phys(model, opt);
     phys.primitives<3>(grown, U.constView(), q.view(), a.view());
@@ -1135,7 +1138,7 @@ TEST_CASE("solid: the PLM tracing in SIMD lanes is that of each cell, bit for bi
         }
         moved += differs;
       });
-      INFO("source " << source << ", d = " << d);
+      INFO("reconstruction " << static_cast<int>(recon) << ", source " << source << ", d = " << d);
       CHECK(same == values);
       CHECK(moved > cells.numPts() / 2);  // most traced states are not their cell's value
     }
