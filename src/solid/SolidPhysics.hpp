@@ -224,8 +224,9 @@ class SolidPhysics {
   /// vector (eq. 93 and back, as correctRow converts), into t; NaN where s is not one the
   /// model takes (ρ, det g, det Fᵖ, 𝓔 not admissible, or the model refuses it).
   void tracedTraction(int d, const Real* q, Real* t) const;
-  /// tracedTraction of the n traced states of rows q into rows t, bit for bit (whole groups
-  /// of states in SIMD lanes, the rest one by one).
+  /// tracedTraction of the n traced states of rows q into rows t, bit for bit (groups of
+  /// states in SIMD lanes, detail::forEachGroupOfRow; a row shorter than a group and all
+  /// states with returnCorrectedStates one by one).
   void tracedTractionRow(int d, int n, const hydro::RowsIn<kNumPrim>& q, const hydro::RowsOut<3>& t) const;
   /// The fluxes of eq. (93) through n faces normal to d: the stick solution of the two
   /// traced states (LinearStick.hpp), each side linearized about its cell (aux), the
