@@ -491,12 +491,14 @@ CoupledStepReport CoupledLevel<D>::advance(Real dt) {
         long refused = 0;
         for (int l = 0; l < frac_.numLocal(); ++l) {
           if (pure_[l] >= 0) continue;  // no shares to refuse
-          const ConstView L1 = frac_[l].constView();
+          const ConstView L1 = frac_[l].constView(), u = U[l].constView();
+          View acc;
           forEachCell(U.validBox(l), [&](int i, int j, int k) {
-            if (!(L1(i, j, k, a) > 0) || m->admissible(U[l].constView(), i, j, k)) return;
+            if (!(L1(i, j, k, a) > 0) || m->admissible(u, i, j, k)) return;
             ensure();
-            if (accept[l].view()(i, j, k) == 0) return;  // already refusing
-            accept[l].view()(i, j, k) = 0;
+            if (!acc.p) acc = accept[l].view();
+            if (acc(i, j, k) == 0) return;  // already refusing
+            acc(i, j, k) = 0;
             ++refused;
           });
         }

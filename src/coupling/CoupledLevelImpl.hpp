@@ -54,6 +54,7 @@ void sourcesWherePresent(MaterialPhase<D>& m, int l, const Box<D>& cells, ConstV
   const int nc = m.nComp();
   std::vector<Real> kept;
   std::vector<char> skip;
+  skip.reserve(static_cast<std::size_t>(cells.numPts()));
   forEachCell(cells, [&](int i, int j, int k) {
     const bool s = !(frac1(i, j, k) > 0) || !m.admissible(U1, i, j, k);
     skip.push_back(s);
