@@ -25,6 +25,23 @@ namespace stdx = std::experimental;
 /// the if-conversion).
 inline Real vmax(Real a, Real b) { return a > b ? a : b; }
 inline Real vmin(Real a, Real b) { return a < b ? a : b; }
+/// m ? a : b, vmax and vmin lane by lane (SIMD lanes of Real).
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> choose(const typename stdx::simd<Real, Abi>::mask_type& m,
+                                                           const stdx::simd<Real, Abi>& a,
+                                                           const stdx::simd<Real, Abi>& b) {
+  stdx::simd<Real, Abi> r = b;
+  stdx::where(m, r) = a;
+  return r;
+}
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> vmax(const stdx::simd<Real, Abi>& a, const stdx::simd<Real, Abi>& b) {
+  return choose(a > b, a, b);
+}
+template <class Abi>
+[[gnu::always_inline]] inline stdx::simd<Real, Abi> vmin(const stdx::simd<Real, Abi>& a, const stdx::simd<Real, Abi>& b) {
+  return choose(a < b, a, b);
+}
 
 /// x >= 0 ? a : b, by the sign bit of x + 0 (so −0 counts as 0) and integer masks: no
 /// floating-point comparison, which GCC will not if-convert under the default
@@ -62,11 +79,9 @@ inline Real vanLeer(Real dl, Real dr) {
 template <class Abi>
 [[gnu::always_inline]] inline stdx::simd<Real, Abi> vanLeer(const stdx::simd<Real, Abi>& dl, const stdx::simd<Real, Abi>& dr) {
   using V = stdx::simd<Real, Abi>;
-  auto vmaxL = [](const V& a, const V& b) { V r = b; stdx::where(a > b, r) = a; return r; };
-  auto vminL = [](const V& a, const V& b) { V r = b; stdx::where(a < b, r) = a; return r; };
   const V dc = Real(0.5) * (dl + dr);
   const V s = stdx::copysign(V(Real(1)), dc);
-  return s * vmaxL(V(Real(0)), vminL(stdx::abs(dc), 2 * vminL(s * dl, s * dr)));
+  return s * vmax(V(Real(0)), vmin(stdx::abs(dc), 2 * vmin(s * dl, s * dr)));
 }
 
 /// The minmod slope of the one-sided differences: the one of smaller magnitude, and 0
@@ -79,10 +94,8 @@ inline Real minmod(Real dl, Real dr) {
 template <class Abi>
 [[gnu::always_inline]] inline stdx::simd<Real, Abi> minmod(const stdx::simd<Real, Abi>& dl, const stdx::simd<Real, Abi>& dr) {
   using V = stdx::simd<Real, Abi>;
-  auto vmaxL = [](const V& a, const V& b) { V r = b; stdx::where(a > b, r) = a; return r; };
-  auto vminL = [](const V& a, const V& b) { V r = b; stdx::where(a < b, r) = a; return r; };
   const V s = stdx::copysign(V(Real(1)), dl);
-  return s * vmaxL(V(Real(0)), vminL(s * dl, s * dr));
+  return s * vmax(V(Real(0)), vmin(s * dl, s * dr));
 }
 
 /// s[i] = chi[i] * vanLeer(q0[i] − ql[i], qh[i] − q0[i]) for i in [0, n): the limited
@@ -217,21 +230,6 @@ inline Real q6of(Real q, Real a, Real b) { return 6 * (q - Real(0.5) * (a + b));
 /// solid's PPM tracing in lanes): lane by lane the operations of the function of the same
 /// name on the same values, its branches as masks (both sides computed, one kept), so a
 /// lane's result is bit for bit the double function's (unit test of the solid's tracing).
-namespace lanes {
-template <class Abi>
-using V = stdx::simd<Real, Abi>;
-template <class Abi>
-[[gnu::always_inline]] inline V<Abi> choose(const typename V<Abi>::mask_type& m, const V<Abi>& a, const V<Abi>& b) {
-  V<Abi> r = b;
-  stdx::where(m, r) = a;
-  return r;
-}
-template <class Abi>
-[[gnu::always_inline]] inline V<Abi> vminL(const V<Abi>& a, const V<Abi>& b) {
-  return choose(a < b, a, b);
-}
-}  // namespace lanes
-
 template <class Abi>
 [[gnu::always_inline]] inline stdx::simd<Real, Abi> faceValue(const stdx::simd<Real, Abi>& qa, const stdx::simd<Real, Abi>& qb,
                                 const stdx::simd<Real, Abi>& sa, const stdx::simd<Real, Abi>& sb) {
@@ -242,7 +240,6 @@ template <class Abi>
 template <class Abi>
 [[gnu::always_inline]] inline void parabolaEdges(const stdx::simd<Real, Abi>& q, const stdx::simd<Real, Abi>& fa, const stdx::simd<Real, Abi>& fb,
                    const stdx::simd<Real, Abi>& chi, stdx::simd<Real, Abi>& a, stdx::simd<Real, Abi>& b) {
-  using lanes::choose;
   using V = stdx::simd<Real, Abi>;
   const V dq = fb - fa, m = q - Real(0.5) * (fa + fb);
   const V dm = dq * m, d26 = dq * dq / 6;
@@ -258,21 +255,19 @@ template <class Abi>
 template <class Abi>
 [[gnu::always_inline]] inline stdx::simd<Real, Abi> limitedSecond(const stdx::simd<Real, Abi>& d, const stdx::simd<Real, Abi>& l,
                                     const stdx::simd<Real, Abi>& r) {
-  using lanes::vminL;
   using V = stdx::simd<Real, Abi>;
   const auto same = (d > 0 && l > 0 && r > 0) || (d < 0 && l < 0 && r < 0);
-  return lanes::choose(same, stdx::copysign(vminL(stdx::abs(d), kCSRatio * vminL(stdx::abs(l), stdx::abs(r))), d),
+  return choose(same, stdx::copysign(vmin(stdx::abs(d), kCSRatio * vmin(stdx::abs(l), stdx::abs(r))), d),
                        V(Real(0)));
 }
 template <class Abi>
 [[gnu::always_inline]] inline stdx::simd<Real, Abi> limitedSecond(const stdx::simd<Real, Abi>& d, const stdx::simd<Real, Abi>& c,
                                     const stdx::simd<Real, Abi>& l, const stdx::simd<Real, Abi>& r) {
-  using lanes::vminL;
   using V = stdx::simd<Real, Abi>;
   const auto pos = d > 0 && c > 0 && l > 0 && r > 0, neg = d < 0 && c < 0 && l < 0 && r < 0;
-  return lanes::choose(
+  return choose(
       pos || neg,
-      stdx::copysign(vminL(stdx::abs(d), kCSRatio * vminL(stdx::abs(c), vminL(stdx::abs(l), stdx::abs(r)))), d),
+      stdx::copysign(vmin(stdx::abs(d), kCSRatio * vmin(stdx::abs(c), vmin(stdx::abs(l), stdx::abs(r)))), d),
       V(Real(0)));
 }
 
@@ -282,14 +277,13 @@ template <class Abi>
   using V = stdx::simd<Real, Abi>;
   const V f = Real(7.0 / 12.0) * (qb + qc) - Real(1.0 / 12.0) * (qa + qd);
   const V d2 = limitedSecond(V(3 * (qb - 2 * f + qc)), V(qa - 2 * qb + qc), V(qb - 2 * qc + qd));
-  return lanes::choose((f - qb) * (qc - f) >= 0, f, V(Real(0.5) * (qb + qc) - d2 / 6));
+  return choose((f - qb) * (qc - f) >= 0, f, V(Real(0.5) * (qb + qc) - d2 / 6));
 }
 
 template <class Abi>
 [[gnu::always_inline]] inline void parabolaEdgesCS(const stdx::simd<Real, Abi>* q5, const stdx::simd<Real, Abi>& fa,
                      const stdx::simd<Real, Abi>& fb, const stdx::simd<Real, Abi>& chi, stdx::simd<Real, Abi>& a,
                      stdx::simd<Real, Abi>& b) {
-  using lanes::choose;
   using V = stdx::simd<Real, Abi>;
   const V q = q5[2];
   const V dm = q - fa, dp = fb - q;

@@ -155,6 +155,16 @@ bool SolidPhysics::returnToYield(View U, int i, int j, int k, YieldReturn* chang
   return true;
 }
 
+namespace {
+/// The von Mises stress √(3/2 ‖dev σ‖²) of eq. (118), of one stress or of lanes.
+template <class T>
+T vonMises(const Eigen::Matrix<T, 3, 3>& sig) {
+  using std::sqrt;
+  const Eigen::Matrix<T, 3, 3> dev = sig - sig.trace() / 3 * Eigen::Matrix<T, 3, 3>::Identity();
+  return sqrt(1.5 * dev.squaredNorm());
+}
+}  // namespace
+
 // The stress the face can carry from a state: the model's (eq. 101), of the state
 // returned to the yield surface first with SolidOptions::returnCorrectedStates when it lies
 // beyond it (eqs. 118–120, det Fᵖ rescaled to 1 first as the sources do, §6.2.3): its Fᵖ,
@@ -164,8 +174,7 @@ Mat3 SolidPhysics::faceStress(materials::SolidState& s) const {
   const materials::ElasticPlasticSolid& m = *model_;
   Mat3 sig = m.stress(s);
   if (!opt_.returnCorrectedStates) return sig;
-  const Mat3 dev = sig - sig.trace() / 3 * Mat3::Identity();
-  if (std::sqrt(1.5 * dev.squaredNorm()) > m.flowStress(s.kappa)) {  // eq. (118) > 0
+  if (vonMises(sig) > m.flowStress(s.kappa)) {  // eq. (118) > 0
     s.Fp /= std::cbrt(s.Fp.determinant());
     s = m.plasticReturn(s).state;
     sig = m.stress(s);
@@ -297,18 +306,10 @@ bool SolidPhysics::allInsideYieldLanes(const Real* u, std::ptrdiff_t su) const {
   materials::SolidStateLanes s;
   Mat3Lanes sigma;
   if (!stdx::all_of(stressOfConservedLanes(*model_, U, s, sigma))) return false;
-  // The von Mises stress sqrt(3/2 ‖dev σ‖²) against the flow stress Y(κ) (eq. 118).
-  const RealLanes p = (sigma(0, 0) + sigma(1, 1) + sigma(2, 2)) * (1.0 / 3.0);
-  RealLanes dd = 0.0;
-  for (int b = 0; b < 3; ++b)
-    for (int a = 0; a < 3; ++a) {
-      const RealLanes e = a == b ? sigma(a, b) - p : sigma(a, b);
-      dd += e * e;
-    }
-  const RealLanes vonMises = stdx::sqrt(1.5 * dd);
+  // The von Mises stress against the flow stress Y(κ) (eq. 118).
   RealLanes Y;
   for (std::size_t l = 0; l < RealLanes::size(); ++l) Y[l] = model_->flowStress(s.kappa[l]);
-  return stdx::all_of(vonMises < (1.0 - kYieldMargin) * Y);
+  return stdx::all_of(vonMises(sigma) < (1.0 - kYieldMargin) * Y);
 }
 
 bool SolidPhysics::primitiveLanes(const Real* u, std::ptrdiff_t su, Real* q, std::ptrdiff_t sq, Real* a,

@@ -332,14 +332,15 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
       for (int c = 0; c < QSIG; ++c) out[c] = q(ii, jj, kk, c);
       for (int c = 0; c < 3; ++c) out[QSIG + c] = a(ii, jj, kk, ASIG + 3 * d + c);
     };
-    Real q0[kNumPrim];
-    gather(0, q0);
+    const int reach = plm ? 1 : (ppm ? 2 : 0);
+    Real qs[5][kNumPrim];  // qs[2 + o]: the cell o steps along d
+    for (int o = -reach; o <= reach; ++o) gather(o, qs[2 + o]);
+    const Real* q0 = qs[2];
     Real lo[kNumPrim], hi[kNumPrim];
     for (int c = 0; c < kNumPrim; ++c) lo[c] = hi[c] = q0[c];
     if (plm) {
-      Real ql[kNumPrim], qh[kNumPrim];
-      gather(-1, ql);
-      gather(1, qh);
+      const Real* ql = qs[1];
+      const Real* qh = qs[3];
       // Step 2. Characteristic slopes (eq. 138): α of the one-sided differences, limited
       // wave by wave (the MC limiter of the fluid's PLM; minmod for the acoustic waves at
       // a plastic shock) and by χ.
@@ -351,14 +352,6 @@ void SolidPhysics::trace(int d, const Box<D>& cells, Real dt, Real dx, ConstView
         for (int c = 0; c < kNumSolidCarried; ++c) plasticShock = plasticShock || carried(i, j, k, c) != 0;
       detail::tracePLM(w, q0, ql, qh, chi(i, j, k), plasticShock, dtdx, lo, hi);
     } else if (ppm) {
-      Real qs[5][kNumPrim];
-      for (int o = -2; o <= 2; ++o) {
-        if (o == 0) {
-          for (int c = 0; c < kNumPrim; ++c) qs[2][c] = q0[c];
-        } else {
-          gather(o, qs[o + 2]);
-        }
-      }
       detail::tracePPM<Real>(dtdx, qs, detail::wavesOf(d, &q(i, j, k, 0), q.sn, &a(i, j, k, 0), a.sn), chi(i, j, k),
                              cs, lo, hi);
     }
