@@ -39,6 +39,7 @@
 #include "core/Real.hpp"
 #include "grid/Box.hpp"
 #include "grid/FArray.hpp"
+#include "grid/PlaneRing.hpp"
 #include "hydro/Physics.hpp"
 #include "hydro/StepTimers.hpp"
 
@@ -131,18 +132,27 @@ class UnsplitGodunov {
   StepTimers& timers() { return timers_; }
 
  private:
+  // The 3D plane pipeline's lags (computeFluxes3D's comment): the planes each stage runs
+  // ahead of the finals.
+  static constexpr int kLagFinal = 0, kLagSecondary = kLagFinal + 1, kLagPredictor = kLagSecondary + 1;
+  static constexpr int kLagTrace = kLagPredictor, kLagFlattening = kLagTrace;
+  static constexpr int kLagPrimitives = kLagFlattening + (Physics::kGhost - 1);
+
   /// Scratch arrays of one box, reused from box to box: moved to a box of the same shape,
-  /// their storage reused for one of another (FArray::reshapeScratch).
+  /// their storage reused for one of another (reshapeScratch). For the 3D plane pipeline
+  /// the planes of those it writes and reads repeat in memory (PlaneRingArray) after the
+  /// planes that are alive at once (Workspace::define derives them).
   struct Workspace {
-    Box<D> valid;                     ///< the box the workspace was defined for
-    FArray<D> q, a, chi;              ///< primitives, auxiliaries on valid grown by kGhost; χ on valid grown by 1
-    std::array<FArray<D>, 3> qm, qp;  ///< traced states at low / high d-faces (valid grown by 1)
-    std::array<FArray<D>, 3> tm, tp;  ///< their TracedAux values (NT components)
-    std::array<FArray<D>, 3> fPred;   ///< predictor fluxes F̃^d (eq. 54) on d-faces of valid grown by 1
-    std::array<FArray<D>, 6> fSec;    ///< secondary fluxes F̃^{d|e} (eq. 55), 3D only
-    FArray<D> U0;                     ///< Uⁿ on valid, for the time-centred sources (eq. 63c)
-    std::vector<Real> rows;           ///< row scratch: corrected states and increments
-    int rowLen = 0;                   ///< entries per scratch row
+    Box<D> valid;                           ///< the box the workspace was defined for
+    int slab = -1;                          ///< the pipeline's planes a turn it was defined for (0: none)
+    PlaneRingArray<D> q, a, chi;            ///< primitives, auxiliaries on valid grown by kGhost; χ on valid grown by 1
+    std::array<PlaneRingArray<D>, 3> qm, qp;  ///< traced states at low / high d-faces (valid grown by 1)
+    std::array<PlaneRingArray<D>, 3> tm, tp;  ///< their TracedAux values (NT components)
+    std::array<PlaneRingArray<D>, 3> fPred;   ///< predictor fluxes F̃^d (eq. 54) on d-faces of valid grown by 1
+    std::array<PlaneRingArray<D>, 6> fSec;    ///< secondary fluxes F̃^{d|e} (eq. 55), 3D only
+    FArray<D> U0;                           ///< Uⁿ on valid, for the time-centred sources (eq. 63c)
+    std::vector<Real> rows;                 ///< row scratch: corrected states and increments
+    int rowLen = 0;                         ///< entries per scratch row
     /// With a presence mask that leaves cells of valid grown by 1 absent: per row (j, k)
     /// of that box, the first and last present cell (first > last: none). The tracing and
     /// the face passes then work on those spans only, and the faces beyond them, which
@@ -150,7 +160,9 @@ class UnsplitGodunov {
     bool restricted = false;
     std::vector<int> spanLo, spanHi;
     int spanJ0 = 0, spanK0 = 0, spanNj = 0;  ///< the rows' first j and k, and rows per k
-    void define(const Box<D>& v);
+    /// The arrays for the box v: for the 3D plane pipeline of `slab` planes a turn, their
+    /// planes repeating (slab ≥ 1), or whole (slab 0: 1D, 2D, the split sweeps).
+    void define(const Box<D>& v, int slab);
   };
   /// The span of cells [lo, hi] of row (j, k) of valid grown by 1 (restricted only).
   std::pair<int, int> span(int j, int k) const;
@@ -169,8 +181,10 @@ class UnsplitGodunov {
   void primitivesOn(const Box<D>& cells, const Box<D>& valid, ConstView U, const CellMasks& masks);
   void flatteningOn(const Box<D>& cells, const CellMasks& masks);
   void traceOn(int d, const Box<D>& cells, const std::array<Real, D>& dx, Real dt, ConstView carried, bool corrected);
-  void facePass(int d, const Box<D>& faces, int e, int f, Real ce, Real cf, const FArray<D>* Fe,
-                const FArray<D>* Ff, FArray<D>& out, const CellMasks& masks);
+  /// The d-fluxes F on `faces`: of the traced states (fe without data), or of the states
+  /// corrected by the e-fluxes fe with ce and (ff with data) the f-fluxes ff with cf.
+  void facePass(int d, const Box<D>& faces, int e, int f, Real ce, Real cf, ConstView fe, ConstView ff, View F,
+                const CellMasks& masks);
 
   const Physics& phys_;
   Workspace ws_;

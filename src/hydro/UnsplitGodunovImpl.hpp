@@ -102,39 +102,61 @@ void BoxFluxes<D>::define(const Box<D>& cells, int nComp) {
 
 template <int D, class Physics>
   requires GodunovPhysics<Physics, D>
-void UnsplitGodunov<D, Physics>::Workspace::define(const Box<D>& v) {
+void UnsplitGodunov<D, Physics>::Workspace::define(const Box<D>& v, int planeSlab) {
   constexpr int NPr = Physics::kNumPrim, NCo = Physics::kNumCons;
   rowLen = v.size(0) + 3;  // a row of faces of the box grown by one
   const std::size_t rowsNeeded = static_cast<std::size_t>(2 * NPr + NCo) * static_cast<std::size_t>(rowLen);
   if (rows.size() < rowsNeeded) rows.resize(rowsNeeded);
-  if (v == valid && q.nComp() == NPr) return;
+  if (v == valid && slab == planeSlab && q.nComp() == NPr) return;
   // Every array is written before it is read in a step, so their old values do not
   // matter: a new workspace starts at 0, one that held another box reuses its storage
-  // (reshapeScratch: for a box of the same shape the arrays just move to it; for one of
-  // another, no allocation and no fill when the boxes of a level have a few shapes).
+  // (for a box of the same shape the arrays just move to it).
   valid = v;
+  slab = planeSlab;
+  // The planes of an array that the 3D pipeline has alive at once (computeFluxes3D): in a
+  // turn its producer writes up to its lag above the turn's target P, and its readers read
+  // from their first plane of the turn (P − slab + 1 + their lag) less the planes below it
+  // they reach; the stretch between is slab + (producer's lag − reader's lag + reach),
+  // the largest over the readers. Planes R apart share memory, so R must be at least
+  // that (a smaller R changes the fluxes: the unit test of the slabs).
+  //  - q, aux: written by the primitives; read by the flattening and the tracing (reach
+  //    kGhost − 1 below, as above) and by the Riemann solves of every pass, the finals
+  //    lowest (their left cells: reach 1);
+  //  - χ: written by the flattening, read by the tracing of its own cell (reach 0);
+  //  - traced states and their TracedAux values: written by the tracing, read by every
+  //    face pass, the finals lowest (left cells: reach 1);
+  //  - predictor fluxes: written by the predictors, read by the secondaries (the
+  //    increments of their left cells: reach 1);
+  //  - secondary fluxes: written by the secondaries, read by the finals (likewise).
+  const auto ring = [&](int stretch) {
+    return planeSlab > 0 ? planeSlab + stretch : std::numeric_limits<int>::max();
+  };
+  const int rQA = ring(std::max(kLagPrimitives - kLagTrace + (Physics::kGhost - 1), kLagPrimitives - kLagFinal + 1));
+  const int rChi = ring(kLagFlattening - kLagTrace);
+  const int rTraced = ring(kLagTrace - kLagFinal + 1);
+  const int rPred = ring(kLagPredictor - kLagSecondary + 1);
+  const int rSec = ring(kLagSecondary - kLagFinal + 1);
   const Box<D> g = grow(v, Physics::kGhost);
   const Box<D> c1 = grow(v, 1);
   // The passes read and write these row by row, many components of a row at a time: the
-  // components of a row lie together (FArrayLayout::Rows).
-  constexpr FArrayLayout rows = FArrayLayout::Rows;
-  q.reshapeScratch(g, NPr, rows);
-  a.reshapeScratch(g, std::max(Physics::kNumAux, 1), rows);
-  chi.reshapeScratch(c1, 1);
-  U0.reshapeScratch(v, NCo, rows);
+  // components of a row lie together (FArrayLayout::Rows, PlaneRingArray's layout).
+  q.reshapeScratch(g, NPr, rQA);
+  a.reshapeScratch(g, std::max(Physics::kNumAux, 1), rQA);
+  chi.reshapeScratch(c1, 1, rChi);
+  U0.reshapeScratch(v, NCo, FArrayLayout::Rows);
   for (int d = 0; d < D; ++d) {
-    qm[d].reshapeScratch(c1, NPr, rows);
-    qp[d].reshapeScratch(c1, NPr, rows);
-    fPred[d].reshapeScratch(surroundingNodes(c1, d), NCo, rows);
+    qm[d].reshapeScratch(c1, NPr, rTraced);
+    qp[d].reshapeScratch(c1, NPr, rTraced);
+    fPred[d].reshapeScratch(surroundingNodes(c1, d), NCo, rPred);
     if (NT > 0) {  // written by the tracing before the corrections read them
-      tm[d].reshapeScratch(c1, NT, rows);
-      tp[d].reshapeScratch(c1, NT, rows);
+      tm[d].reshapeScratch(c1, NT, rTraced);
+      tp[d].reshapeScratch(c1, NT, rTraced);
     }
   }
   if (D == 3)
     for (int d = 0; d < 3; ++d)
       for (int e = 0; e < 3; ++e)
-        if (e != d) fSec[detail::pairIndex(d, e)].reshapeScratch(surroundingNodes(c1, d), NCo, rows);
+        if (e != d) fSec[detail::pairIndex(d, e)].reshapeScratch(surroundingNodes(c1, d), NCo, rSec);
 }
 
 template <int D, class Physics>
@@ -301,13 +323,11 @@ std::pair<int, int> UnsplitGodunov<D, Physics>::span(int j, int k) const {
 template <int D, class Physics>
   requires GodunovPhysics<Physics, D>
 void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int f, Real ce, Real cf,
-                                          const FArray<D>* Fe, const FArray<D>* Ff, FArray<D>& out,
-                                          const CellMasks& masks) {
+                                          ConstView fe, ConstView ff, View F, const CellMasks& masks) {
   const ConstView qm = ws_.qm[d].constView(), qp = ws_.qp[d].constView(), a = ws_.a.constView();
-  const ConstView tm = NT > 0 && Fe ? ws_.tm[d].constView() : ConstView{},
-                  tp = NT > 0 && Fe ? ws_.tp[d].constView() : ConstView{};
-  const ConstView fe = Fe ? Fe->constView() : ConstView{}, ff = Ff ? Ff->constView() : ConstView{};
-  const View F = out.view();
+  const bool corrected = fe.p != nullptr, twoCorrections = ff.p != nullptr;
+  const ConstView tm = NT > 0 && corrected ? ws_.tm[d].constView() : ConstView{},
+                  tp = NT > 0 && corrected ? ws_.tp[d].constView() : ConstView{};
   const int sd[3] = {d == 0, d == 1, d == 2};
   const int se[3] = {e == 0, e == 1, e == 2};
   const int sf[3] = {f == 0, f == 1, f == 2};
@@ -337,7 +357,7 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
       const Real* __restrict el = fe.rowAt(i0, j, k, m);
       Real* __restrict du = dU[m];
       for (int i = 0; i < n; ++i) du[i] = -ce * (eh[i] - el[i]);
-      if (Ff) {
+      if (twoCorrections) {
         const Real* __restrict fh = ff.rowAt(i0 + sf[0], j + sf[1], k + sf[2], m);
         const Real* __restrict fl = ff.rowAt(i0, j, k, m);
         for (int i = 0; i < n; ++i) du[i] -= cf * (fh[i] - fl[i]);
@@ -350,7 +370,7 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
   };
 
   Stopwatch sw;
-  double& solveTimer = Fe ? timers_.finalSolves : timers_.predictorSolves;
+  double& solveTimer = corrected ? timers_.finalSolves : timers_.predictorSolves;
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j) {
       // Step 0. The faces of the row to solve: all, or (restricted) those whose two cells
@@ -388,7 +408,7 @@ void UnsplitGodunov<D, Physics>::facePass(int d, const Box<D>& faces, int e, int
       for (int m = 0; m < NC; ++m) Fr[m] = F.rowAt(i0, j, k, m);
       // Step 2. The transverse corrections of both sides, when this pass has them. (One
       // clock reading per part and row: the previous row's last reading starts this one.)
-      if (Fe) {
+      if (corrected) {
         RowsIn<NT> tL, tR;
         for (int m = 0; m < NT; ++m) {
           tL[m] = tp.rowAt(il, jl, kl, m);
@@ -423,7 +443,7 @@ template <int D, class Physics>
 void UnsplitGodunov<D, Physics>::computeFluxes(const Box<D>& valid, ConstView U, const std::array<Real, D>& dx,
                                                Real dt, BoxFluxes<D>& F, const CellMasks& masks, ConstView carried) {
   using detail::growExcept;
-  ws_.define(valid);
+  ws_.define(valid, D == 3 ? planeSlab_ : 0);  // 3D: the plane pipeline's arrays
   F.define(valid, NC);
   if constexpr (D == 3) {
     computeFluxes3D(valid, U, dx, dt, F, masks, carried);
@@ -433,18 +453,19 @@ void UnsplitGodunov<D, Physics>::computeFluxes(const Box<D>& valid, ConstView U,
   primitivesAndTrace(valid, U, dx, dt, masks, carried, true, 0);
   if (D == 1) {
     // One direction: the predictor flux is the flux of eq. (53).
-    facePass(0, surroundingNodes(valid, 0), 0, 0, 0, 0, nullptr, nullptr, F.f[0], masks);
+    facePass(0, surroundingNodes(valid, 0), 0, 0, 0, 0, {}, {}, F.f[0].view(), masks);
     return;
   }
   // Step 5. Predictor fluxes F̃^d (eq. 54) on the d-faces of valid grown by one in the
   // transverse directions.
   for (int d = 0; d < D; ++d)
-    facePass(d, surroundingNodes(growExcept(valid, d), d), d, d, 0, 0, nullptr, nullptr, ws_.fPred[d], masks);
+    facePass(d, surroundingNodes(growExcept(valid, d), d), d, d, 0, 0, {}, {}, ws_.fPred[d].view(), masks);
   // Step 6 (2D). Final fluxes: states corrected by the other direction's predictor flux
   // with Δt/(2Δ) (eq. 58 with one transverse direction).
   for (int d = 0; d < D; ++d) {
     const int e = 1 - d;
-    facePass(d, surroundingNodes(valid, d), e, e, dt / (2 * dx[e]), 0, &ws_.fPred[e], nullptr, F.f[d], masks);
+    facePass(d, surroundingNodes(valid, d), e, e, dt / (2 * dx[e]), 0, ws_.fPred[e].constView(), {}, F.f[d].view(),
+             masks);
   }
 }
 
@@ -465,11 +486,13 @@ void UnsplitGodunov<D, Physics>::computeFluxes3D(const Box<D>& valid, ConstView 
     // They run as a pipeline along z (planeSlab_ planes a turn, each stage a fixed number of
     // planes ahead of the next), not stage after stage over the whole box: what a stage
     // writes is read by the next ones while it is still in cache (a 32³ box's traced states
-    // and fluxes are ~150 MB; a few planes of them are a few MB). Every stage computes each
-    // of its planes once, from inputs computed before, so the results are those of the
-    // stages in sequence, bit for bit. A stage may read its inputs up to R planes above the
-    // plane it writes (its upward reach; planes below are always done), so it runs R planes
-    // behind them:
+    // and fluxes are ~150 MB; a few planes of them are a few MB), and the arrays' planes
+    // repeat in memory after those alive at once (Workspace::define), so that a stage also
+    // writes into memory still in cache, not into lines fetched from main memory first
+    // (PlaneRingArray). Every stage computes each of its planes once, from inputs computed
+    // before, so the results are those of the stages in sequence, bit for bit. A stage may
+    // read its inputs up to R planes above the plane it writes (its upward reach; planes
+    // below are always done), so it runs R planes behind them:
     //  - finals at plane p read the secondaries F̃^{z|e} of faces p and p + 1 (the z-faces of
     //    cell p): reach 1;
     //  - secondaries read the predictor F̃^z of faces p and p + 1 likewise: reach 1;
@@ -478,9 +501,7 @@ void UnsplitGodunov<D, Physics>::computeFluxes3D(const Box<D>& valid, ConstView 
     //    and q, aux up to kGhost − 1 planes above (they live on valid grown by kGhost, the
     //    traced cells on valid grown by 1, and a stencil is the same in every cell);
     //  - the flattening reads q, aux up to kGhost − 1 planes above likewise.
-    constexpr int kLagFinal = 0, kLagSecondary = kLagFinal + 1, kLagPredictor = kLagSecondary + 1;
-    constexpr int kLagTrace = kLagPredictor, kLagFlattening = kLagTrace;
-    constexpr int kLagPrimitives = kLagFlattening + (Physics::kGhost - 1);
+    // (The lags kLag* are the class's: Workspace::define derives the arrays' rings from them.)
     const Box<D> g = grow(valid, Physics::kGhost), c1 = grow(valid, 1);
     PlaneStage<D> prim(g), flat(c1);
     std::array<PlaneStage<D>, 3> trace{PlaneStage<D>(c1), PlaneStage<D>(c1), PlaneStage<D>(c1)};
@@ -508,20 +529,21 @@ void UnsplitGodunov<D, Physics>::computeFluxes3D(const Box<D>& valid, ConstView 
       timers_.tracing += sw.lap();
       for (int d = 0; d < 3; ++d)
         pred[d].advanceTo(P + kLagPredictor, [&](const Box<D>& b) {
-          facePass(d, b, d, d, 0, 0, nullptr, nullptr, ws_.fPred[d], masks);
+          facePass(d, b, d, d, 0, 0, {}, {}, ws_.fPred[d].view(), masks);
         });
       for (int d = 0; d < 3; ++d)
         for (int e = 0; e < 3; ++e) {
           if (e == d) continue;
           sec[pairIndex(d, e)].advanceTo(P + kLagSecondary, [&](const Box<D>& b) {
-            facePass(d, b, e, e, dt / (3 * dx[e]), 0, &ws_.fPred[e], nullptr, ws_.fSec[pairIndex(d, e)], masks);
+            facePass(d, b, e, e, dt / (3 * dx[e]), 0, ws_.fPred[e].constView(), {}, ws_.fSec[pairIndex(d, e)].view(),
+                     masks);
           });
         }
       for (int d = 0; d < 3; ++d) {
         const int e = (d + 1) % 3, f = (d + 2) % 3;
         fin[d].advanceTo(P + kLagFinal, [&](const Box<D>& b) {
-          facePass(d, b, e, f, dt / (2 * dx[e]), dt / (2 * dx[f]), &ws_.fSec[pairIndex(e, f)],
-                   &ws_.fSec[pairIndex(f, e)], F.f[d], masks);
+          facePass(d, b, e, f, dt / (2 * dx[e]), dt / (2 * dx[f]), ws_.fSec[pairIndex(e, f)].constView(),
+                   ws_.fSec[pairIndex(f, e)].constView(), F.f[d].view(), masks);
         });
       }
       sw.lap();  // the face passes keep their own timers
@@ -596,12 +618,12 @@ template <int D, class Physics>
   requires GodunovPhysics<Physics, D>
 void UnsplitGodunov<D, Physics>::sweepBox(int d, const Box<D>& valid, View U, const std::array<Real, D>& dx, Real dt,
                                           bool withSources, View carried) {
-  ws_.define(valid);
+  ws_.define(valid, 0);  // whole arrays: the sweep runs its stages over the whole box
   fluxes_.define(valid, NC);
   // Step 1. Primitives, flattening and the tracing of direction d only.
   primitivesAndTrace(valid, U, dx, dt, CellMasks{}, carried, false, d);
   // Step 2. The d-fluxes of valid and the one-direction update.
-  facePass(d, surroundingNodes(valid, d), d, d, 0, 0, nullptr, nullptr, fluxes_.f[d], CellMasks{});
+  facePass(d, surroundingNodes(valid, d), d, d, 0, 0, {}, {}, fluxes_.f[d].view(), CellMasks{});
   const View u0 = ws_.U0.view();
   forEachCell(valid, [&](int i, int j, int k) {
     for (int m = 0; m < NC; ++m) u0(i, j, k, m) = U(i, j, k, m);

@@ -271,7 +271,9 @@ TEST_CASE("hydro 3D: the plane pipeline's fluxes do not depend on its slab, bit 
   // The stages of the 3D step run as a pipeline along z (computeFluxes3D), each a fixed
   // number of planes behind the one it reads. A lag one plane too short reads a plane not
   // yet computed (zeros: a new driver each time) and changes the fluxes (the secondaries'
-  // and the primitives' lags shortened by one fail here); a slab at least
+  // and the primitives' lags shortened by one fail here), and so does a workspace array
+  // whose planes repeat one plane too soon (Workspace::define's rings: each of the five
+  // shortened by one fails here, the solid's test likewise); a slab at least
   // the box's height runs the stages one after the other over the whole box, the
   // reference. The blast with reaction exercises the flattening (eqs. 74–78, reach 3) and
   // the tracing's source; the masks the restricted spans and the first-order switch.
