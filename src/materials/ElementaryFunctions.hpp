@@ -17,14 +17,19 @@
 ///   result is 0 or ∞ anyway).
 /// Measured error: ≤ 1 ulp against the 64-bit-mantissa exp (test_elementary_functions.cpp).
 ///
-/// cbrt: |x| = a; a subnormal a is scaled by 2⁵⁴ (its root then by 2⁻¹⁸); the first guess
-/// y₀ from the bits (exponent and mantissa divided by 3, plus the bias constant of
-/// fdlibm's s_cbrt.c: ≈ 2 % error, Kahan's trick), then four Newton steps for y³ = a,
-///   y ← y + (a/y² − y)/3,
-/// each squaring the relative error (0.02 → 3e-4 → 8e-8 → 7e-15 → 5e-29); the last
-/// adds a correction of ≈ 1e-14 y, so its own rounding errors are far below an ulp of y.
+/// cbrt: |x| = a; a subnormal a is scaled by 2⁵⁴ (its root then by 2⁻¹⁸), an a ≥ 2¹⁰²⁰ by
+/// 2⁻⁵⁴ (so that y³ + 2a below cannot overflow); the first guess y₀ from the bits
+/// (exponent and mantissa divided by 3, plus the bias constant of fdlibm's s_cbrt.c:
+/// ≤ 3.2 % error, Kahan's trick), then two of Halley's steps for y³ = a,
+///   y ← y (y³ + 2a)/(2y³ + a),
+/// each cubing the relative error (0.032 → 2.1e-5 → below 1e-14 with the rounding of the
+/// step), and one of Newton's, y ← y + (a/y² − y)/3, which squares it (below 1e-28) and
+/// adds a correction of ≲ 1e-14 y, so its own rounding errors stay below an ulp of y.
+/// Three divisions, where four Newton steps from the guess took five: the divisions were
+/// two thirds of the function's time in a 3D solid step (its stress at J = det Fᵉ).
 /// cbrt(±0) = ±0, cbrt(±∞) = ±∞, NaN stays NaN; cbrt(−x) = −cbrt(x).
-/// Measured error: ≤ 1 ulp against the 64-bit-mantissa cbrt.
+/// Measured error: ≤ 1 ulp against the 64-bit-mantissa cbrt (0.73 ulp at most on 10⁶
+/// arguments, as for the four Newton steps).
 ///
 /// Both use only +, −, ×, ÷ (never contracted: CMakeLists.txt), integer adds and shifts of
 /// the bits, and int64 ↔ double conversions, which a lane and a double round alike.
@@ -106,17 +111,24 @@ template <class T>
 [[gnu::always_inline]] inline T cbrt(const T& x) {
   using B = Bits<T>;
   const T a = B::abs(x);
-  // Step 1. A subnormal a into the normal range: cbrt(a 2⁵⁴) = cbrt(a) 2¹⁸.
+  // Step 1. A subnormal a into the normal range, cbrt(a 2⁵⁴) = cbrt(a) 2¹⁸; a huge one
+  // down, cbrt(a 2⁻⁵⁴) = cbrt(a) 2⁻¹⁸.
   const auto tiny = a < 0x1p-1022;
-  const T as = select(tiny, a * 0x1p54, a);
+  const auto huge = a >= 0x1p1020;
+  const T as = select(tiny, a * 0x1p54, select(huge, a * 0x1p-54, a));
   // Step 2. The first guess: the bits divided by 3 plus the bias (s_cbrt.c's B1 in the
-  // high word), the division in double (the low bits do not matter for a guess).
+  // high word), the division as a product in double (the low bits do not matter for a
+  // guess).
   constexpr std::int64_t kBias = std::int64_t{715094163} << 32;
-  T y = B::from(B::truncate(B::toReal(B::of(as)) / 3.0) + kBias);
-  // Step 3. Four Newton steps.
   constexpr double kThird = 1.0 / 3.0;
-  for (int s = 0; s < 4; ++s) y = y + (as / (y * y) - y) * kThird;
-  y = select(tiny, y * 0x1p-18, y);
+  T y = B::from(B::truncate(B::toReal(B::of(as)) * kThird) + kBias);
+  // Step 3. Two Halley steps, one Newton step.
+  for (int s = 0; s < 2; ++s) {
+    const T y3 = y * y * y;
+    y = y * ((y3 + 2.0 * as) / (2.0 * y3 + as));
+  }
+  y = y + (as / (y * y) - y) * kThird;
+  y = select(tiny, y * 0x1p-18, select(huge, y * 0x1p18, y));
   // Step 4. The sign; ±0, ±∞ and NaN are their own roots.
   y = select(x < 0.0, -y, y);
   const auto regular = a > 0.0 && a <= std::numeric_limits<double>::max();

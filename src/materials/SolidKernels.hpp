@@ -172,10 +172,12 @@ ElasticEval<T> evaluateElastic(const SolidParams& p, const Eigen::Matrix<T, 3, 3
   const T rhoGrho = -(ev.x / 3.0) * dGdx;         // ρ dG/dρ, since dx/dρ = −x/(3ρ)
   // B = b̄ − I is small near the hydrostat; writing the shear terms in B avoids the
   // cancellation of O(G) terms in the deviator (relative accuracy ~1e-14 instead of ~1e-12).
-  const T x2 = ev.x * ev.x;
+  // b̄ = b/x² as b times 1/x² (one division instead of nine: the divisions were most of
+  // this function's time in lanes).
+  const T ix2 = 1.0 / (ev.x * ev.x);
   M3 B = productTransposed(Fe);
   for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) B(i, j) = B(i, j) / x2;
+    for (int i = 0; i < 3; ++i) B(i, j) = B(i, j) * ix2;
   for (int c = 0; c < 3; ++c) B(c, c) = B(c, c) - 1.0;
   const M3 B2 = product(B, B);
   const T trB = trace(B);
@@ -191,7 +193,7 @@ ElasticEval<T> evaluateElastic(const SolidParams& p, const Eigen::Matrix<T, 3, 3
   const T onePlusTrB = 1.0 + trB;
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i) M(i, j) = beta * B(i, j) + (1.0 - beta) * (onePlusTrB * B(i, j) - B2(i, j));
-  const T trM3 = trace(M) / 3.0;
+  const T trM3 = trace(M) * (1.0 / 3.0);
   const T iso = 0.5 * (ev.G - rhoGrho) * ev.W;
   for (int c = 0; c < 3; ++c) M(c, c) = M(c, c) - trM3;
   for (int j = 0; j < 3; ++j)

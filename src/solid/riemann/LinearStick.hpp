@@ -102,26 +102,28 @@ Eigen::Matrix<T, 3, 1> timesVector(const Eigen::Matrix<T, 3, 3>& A, const Eigen:
 }
 
 /// The solution of A x = b for symmetric A by its Cholesky factors A = L Lᵀ; `ok` false
-/// where a pivot is ≤ 0 (A not positive definite; x unspecified there).
+/// where a pivot is ≤ 0 (A not positive definite; x unspecified there). The diagonal's
+/// reciprocals are taken once (three divisions instead of nine: the divisions were most
+/// of the solve's time, twelve solves per cell and step in 3D).
 template <class T, class Mask>
 Eigen::Matrix<T, 3, 1> choleskySolve(const Eigen::Matrix<T, 3, 3>& A, const Eigen::Matrix<T, 3, 1>& b, Mask& ok) {
   using std::sqrt;
   const T p0 = A(0, 0);
-  const T l00 = sqrt(p0);
-  const T l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
+  const T r00 = 1.0 / sqrt(p0);  // 1/l00
+  const T l10 = A(1, 0) * r00, l20 = A(2, 0) * r00;
   const T p1 = A(1, 1) - l10 * l10;
-  const T l11 = sqrt(p1);
-  const T l21 = (A(2, 1) - l20 * l10) / l11;
+  const T r11 = 1.0 / sqrt(p1);
+  const T l21 = (A(2, 1) - l20 * l10) * r11;
   const T p2 = A(2, 2) - l20 * l20 - l21 * l21;
-  const T l22 = sqrt(p2);
+  const T r22 = 1.0 / sqrt(p2);
   ok = !(p0 <= 0.0) && !(p1 <= 0.0) && !(p2 <= 0.0);
-  const T y0 = b(0) / l00;
-  const T y1 = (b(1) - l10 * y0) / l11;
-  const T y2 = (b(2) - l20 * y0 - l21 * y1) / l22;
+  const T y0 = b(0) * r00;
+  const T y1 = (b(1) - l10 * y0) * r11;
+  const T y2 = (b(2) - l20 * y0 - l21 * y1) * r22;
   Eigen::Matrix<T, 3, 1> x;
-  x(2) = y2 / l22;
-  x(1) = (y1 - l21 * x(2)) / l11;
-  x(0) = (y0 - l10 * x(1) - l20 * x(2)) / l00;
+  x(2) = y2 * r22;
+  x(1) = (y1 - l21 * x(2)) * r11;
+  x(0) = (y0 - l10 * x(1) - l20 * x(2)) * r00;
   return x;
 }
 
