@@ -38,7 +38,9 @@ RepeatingPlanes::RepeatingPlanes(std::size_t planeBytes, int planes, int ring) {
     return;
   }
   // Step 2. An address range for all the planes, then the file mapped over it ring planes
-  // at a time (each mapping replaces its part of the reserved range).
+  // at a time (each mapping replaces its part of the reserved range), its page tables
+  // filled at once (MAP_POPULATE: one fault per page and mapping otherwise, at first
+  // touch — a sixth of the first step of a 32³ solid run).
   void* base = mmap(nullptr, total, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
   if (base == MAP_FAILED) {
     close(fd);
@@ -48,7 +50,7 @@ RepeatingPlanes::RepeatingPlanes(std::size_t planeBytes, int planes, int ring) {
   for (int p0 = 0; p0 < planes && ok; p0 += ring) {
     void* at = static_cast<char*>(base) + planeBytes * static_cast<std::size_t>(p0);
     const std::size_t len = planeBytes * static_cast<std::size_t>(std::min(ring, planes - p0));
-    ok = mmap(at, len, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_FIXED, fd, 0) == at;
+    ok = mmap(at, len, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_FIXED | MAP_POPULATE, fd, 0) == at;
   }
   close(fd);  // the mappings keep the file
   if (!ok) {
