@@ -23,11 +23,11 @@ namespace cesf::coupling {
 
 namespace detail {
 
-/// b = a (box, components, layout and values), in b's storage when it has a's shape
-/// already (no allocation then).
+/// b = a (box, components, layout and values), in b's storage (no allocation once it has
+/// held as many values; nothing filled before the copy).
 template <int D>
 void copyInto(FArray<D>& b, const FArray<D>& a) {
-  b.reshape(a.box(), a.nComp(), a.layout());
+  b.reshapeScratch(a.box(), a.nComp(), a.layout());
   b.copy(a, a.box(), 0, 0, a.nComp());
 }
 

@@ -62,7 +62,6 @@ RepeatingPlanes::RepeatingPlanes(std::size_t planeBytes, int planes, int ring) {
   base_ = base;
   bytes_ = total;
   resident_ = ringBytes;
-  repeats_ = true;
 #else
   (void)ring;
 #endif
@@ -72,7 +71,6 @@ void RepeatingPlanes::swap(RepeatingPlanes& o) noexcept {
   std::swap(base_, o.base_);
   std::swap(bytes_, o.bytes_);
   std::swap(resident_, o.resident_);
-  std::swap(repeats_, o.repeats_);
 }
 
 void RepeatingPlanes::release() noexcept {
@@ -81,7 +79,6 @@ void RepeatingPlanes::release() noexcept {
 #endif
   base_ = nullptr;
   bytes_ = resident_ = 0;
-  repeats_ = false;
 }
 
 }  // namespace cesf::ring_detail

@@ -60,7 +60,7 @@ class RepeatingPlanes {
   ~RepeatingPlanes() { release(); }
 
   void* data() const { return base_; }
-  bool repeats() const { return repeats_; }
+  bool repeats() const { return base_ != nullptr; }
   /// Bytes of memory behind the planes (ring planes where they repeat).
   std::size_t residentBytes() const { return resident_; }
 
@@ -69,7 +69,6 @@ class RepeatingPlanes {
   void release() noexcept;
   void* base_ = nullptr;
   std::size_t bytes_ = 0, resident_ = 0;
-  bool repeats_ = false;
 };
 
 }  // namespace ring_detail
@@ -94,8 +93,8 @@ class PlaneRingArray {
   /// Makes this an array of `ncomp` components on `box` whose planes repeat every `ring`
   /// planes (≥ 1; a ring of at least the box's extent along D − 1: no repetition). For a
   /// box of a shape it had lately the storage of that shape is taken again (the array
-  /// moves to the box); a new repeating shape gets new storage (at 0); a plain array
-  /// reuses its storage as FArray::reshapeScratch does.
+  /// moves to the box); a new repeating shape gets new storage (at 0); a plain array is
+  /// an FArray in the Rows layout (FArray::reshapeScratch).
   void reshapeScratch(const Box<D>& box, int ncomp, int ring) {
     CESF_REQUIRE(ring >= 1, "PlaneRingArray: the ring needs at least one plane");
     box_ = box;
@@ -103,43 +102,17 @@ class PlaneRingArray {
     boxBounds3(box, lo, hi);
     const Shape shape{std::max(hi[0] - lo[0] + 1, 0), std::max(hi[1] - lo[1] + 1, 0), std::max(hi[2] - lo[2] + 1, 0),
                       ncomp, ring};
-    if (shape == shape_ && (repeating_ || !plain_.empty() || shape.points() == 0)) return;
-    shape_ = shape;
-    const std::ptrdiff_t plane = shape.nx * shape.ny * ncomp;
-    // Step 1. Repeating storage: kept for this shape, or new (a plane's stride in whole
-    // pages, so that the planes can repeat).
-    if (D == 3 && ring < shape.nz && plane > 0) {
-      for (std::size_t s = 0; s < kept_.size(); ++s)
-        if (kept_[s].shape == shape) {
-          std::rotate(kept_.begin(), kept_.begin() + static_cast<std::ptrdiff_t>(s), kept_.begin() + static_cast<std::ptrdiff_t>(s) + 1);
-          useKept(ring);
-          return;
-        }
-      const auto page = static_cast<std::ptrdiff_t>(ring_detail::pageSize() / sizeof(Real));
-      const std::ptrdiff_t sk = (plane + page - 1) / page * page;
-      ring_detail::RepeatingPlanes m(static_cast<std::size_t>(sk) * sizeof(Real), static_cast<int>(shape.nz), ring);
-      if (m.repeats()) {
-        if (kept_.size() == kKeptShapes) kept_.pop_back();
-        kept_.insert(kept_.begin(), Kept{shape, sk, std::move(m)});
-        useKept(ring);
-        return;
-      }
+    if (shape != shape_) {
+      shape_ = shape;
+      repeating_ = takeRepeating();
     }
-    // Step 2. Plain memory (no repetition, or no memory files).
-    repeating_ = false;
-    sk_ = plane;
-    ring_ = static_cast<int>(std::max<std::ptrdiff_t>(shape.nz, 1));
-    const auto n = static_cast<std::size_t>(plane * shape.nz);
-    if (plain_.empty())
-      plain_.assign(n, 0.0);
-    else
-      plain_.resize(n);
+    if (!repeating_) plain_.reshapeScratch(box, ncomp, FArrayLayout::Rows);
   }
 
   const Box<D>& box() const { return box_; }
   int nComp() const { return shape_.ncomp; }
   /// Planes after which the storage repeats (the box's extent along D − 1 when it does not).
-  int ring() const { return ring_; }
+  int ring() const { return repeating_ ? shape_.ring : static_cast<int>(std::max<std::ptrdiff_t>(shape_.nz, 1)); }
   /// True when the planes do share storage (ring() below the box's extent, memory files).
   bool repeats() const { return repeating_; }
   /// Bytes of memory behind the array now (the storages kept for other shapes apart).
@@ -147,9 +120,9 @@ class PlaneRingArray {
     return repeating_ ? kept_.front().mem.residentBytes() : plain_.size() * sizeof(Real);
   }
 
-  View view() { return makeView<Real>(repeating_ ? static_cast<Real*>(kept_.front().mem.data()) : plain_.data()); }
+  View view() { return repeating_ ? makeView<Real>(static_cast<Real*>(kept_.front().mem.data())) : plain_.view(); }
   ConstView view() const {
-    return makeView<const Real>(repeating_ ? static_cast<const Real*>(kept_.front().mem.data()) : plain_.data());
+    return repeating_ ? makeView<const Real>(static_cast<const Real*>(kept_.front().mem.data())) : plain_.view();
   }
   ConstView constView() const { return view(); }
 
@@ -158,18 +131,32 @@ class PlaneRingArray {
     std::ptrdiff_t nx = 0, ny = 0, nz = 0;
     int ncomp = 0, ring = 0;
     bool operator==(const Shape&) const = default;
-    std::ptrdiff_t points() const { return nx * ny * nz; }
   };
   struct Kept {
     Shape shape;
-    std::ptrdiff_t sk = 0;
+    std::ptrdiff_t sk = 0;  ///< the plane stride, padded to whole pages
     ring_detail::RepeatingPlanes mem;
   };
 
-  void useKept(int ring) {
-    repeating_ = true;
-    sk_ = kept_.front().sk;
-    ring_ = ring;
+  /// Repeating storage for shape_ in front of kept_: kept for it, or new (a plane's stride
+  /// in whole pages, so that the planes can repeat). False where the planes do not repeat
+  /// (1D, 2D, a ring of the box's extent, no memory files).
+  bool takeRepeating() {
+    const std::ptrdiff_t plane = shape_.nx * shape_.ny * shape_.ncomp;
+    if (!(D == 3 && shape_.ring < shape_.nz && plane > 0)) return false;
+    for (auto it = kept_.begin(); it != kept_.end(); ++it)
+      if (it->shape == shape_) {
+        std::rotate(kept_.begin(), it, it + 1);
+        return true;
+      }
+    const auto page = static_cast<std::ptrdiff_t>(ring_detail::pageSize() / sizeof(Real));
+    const std::ptrdiff_t sk = (plane + page - 1) / page * page;
+    ring_detail::RepeatingPlanes m(static_cast<std::size_t>(sk) * sizeof(Real), static_cast<int>(shape_.nz),
+                                   shape_.ring);
+    if (!m.repeats()) return false;
+    if (kept_.size() == kKeptShapes) kept_.pop_back();
+    kept_.insert(kept_.begin(), Kept{shape_, sk, std::move(m)});
+    return true;
   }
 
   template <typename T>
@@ -178,7 +165,7 @@ class PlaneRingArray {
     a.p = p;
     boxBounds3(box_, a.lo, a.hi);
     a.sj = shape_.nx * shape_.ncomp;  // FArrayLayout::Rows, the plane stride padded
-    a.sk = sk_;
+    a.sk = kept_.front().sk;
     a.sn = shape_.nx;
     a.ncomp = shape_.ncomp;
     return a;
@@ -186,11 +173,9 @@ class PlaneRingArray {
 
   Box<D> box_;
   Shape shape_;
-  std::ptrdiff_t sk_ = 0;
-  int ring_ = 0;
   bool repeating_ = false;
   std::vector<Kept> kept_;  ///< repeating storages, the one in use (repeating_) first
-  std::vector<Real, farray_detail::DefaultInitAllocator<Real>> plain_;  ///< where the planes do not repeat
+  FArray<D> plain_;         ///< the storage where the planes do not repeat
 };
 
 }  // namespace cesf
