@@ -66,6 +66,14 @@ cesf_run_outputs_test(cli_run_outputs test-runs)
 cesf_run_outputs_test(cli_vof_run_outputs test-runs-vof
   -DDECK=${CMAKE_SOURCE_DIR}/verification/interface-advection/deformation-sphere-3d.toml -DCELLS=[16,16,16] -DTEND=1.5
   "-DSETS=vof.flux=polyhedra")
+# The deformation sphere's error at any time against exact fractions by back-tracing
+# (verification/interface-advection/sheet_error.py): a whole period at 16³ agrees with the
+# run's own shape error within the tool's sampling error, and a short run at 32³ tells
+# the field from a wrong one (check_sheet_error.py states the bounds).
+add_test(NAME vof_sheet_error_tool
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_sheet_error.py $<TARGET_FILE:cesf>
+          ${CMAKE_SOURCE_DIR}/verification/interface-advection/deformation-sphere-3d.toml ${CMAKE_BINARY_DIR}/test-sheet-error)
+set_tests_properties(vof_sheet_error_tool PROPERTIES TIMEOUT 120)
 # The solid: the oblique shear wave beyond yield (plastic flow, the curl correction with
 # its ghost exchange, the constraint measures).
 cesf_run_outputs_test(cli_solid_run_outputs test-runs-solid
