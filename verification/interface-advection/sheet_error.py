@@ -36,7 +36,6 @@ import tomllib
 
 import h5py
 import numpy as np
-from scipy import ndimage
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "scripts"))
 from compare_runs import domain_values  # noqa: E402
@@ -72,6 +71,21 @@ def cone_angle(p0, centre, axis):
     r = np.sqrt((d ** 2).sum(0))
     c = (axis[:, None] * d).sum(0) / np.maximum(r, 1e-300)
     return np.degrees(np.arccos(np.clip(c, -1, 1))), r
+
+
+def dilate(mask, iterations):
+    """mask grown by `iterations` cells through faces (no wrap at the domain's edges)."""
+    out = mask.copy()
+    for _ in range(iterations):
+        grown = out.copy()
+        for ax in range(out.ndim):
+            lo = [slice(None)] * out.ndim
+            hi = [slice(None)] * out.ndim
+            lo[ax], hi[ax] = slice(0, -1), slice(1, None)
+            grown[tuple(lo)] |= out[tuple(hi)]
+            grown[tuple(hi)] |= out[tuple(lo)]
+        out = grown
+    return out
 
 
 def read_run(run):
@@ -142,11 +156,11 @@ def main():
             return np.array([lo[0] + (ic + 0.5) * dx[0], lo[1] + (jc + 0.5) * dx[1], lo[2] + (kc + 0.5) * dx[2]])
         # The band: the cells with Λ > 0 and those within 4 cells of them whose centre's
         # pre-image is inside the sphere, grown by 2.
-        near = ndimage.binary_dilation(lam > 0, iterations=4)
+        near = dilate(lam > 0, 4)
         seed = lam > 0
         _, r_c = cone_angle(pre_image(centres(np.nonzero(near)), t, period, a.steps), centre, axis)
         seed[near] |= r_c < radius
-        band = ndimage.binary_dilation(seed, iterations=2)
+        band = dilate(seed, 2)
         cells = np.nonzero(band)
         ex = exact_fractions(cells, N, lo, dx, t, period, centre, radius, a.samples, a.steps)
         num = lam[band]
