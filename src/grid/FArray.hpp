@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -171,6 +172,27 @@ enum class FArrayLayout {
 };
 
 namespace farray_detail {
+/// Copies the n values of a row: short rows (the ghost slabs normal to x are a few
+/// cells wide) by fixed-size moves, not a call of memmove per row, whose overhead is
+/// several times the copy there; long rows by memcpy. (The source and destination never
+/// overlap: distinct arrays, or a buffer.)
+inline void copyRow(const Real* __restrict src, int n, Real* __restrict dst) {
+  if (n > 16) {
+    std::memcpy(dst, src, static_cast<std::size_t>(n) * sizeof(Real));
+    return;
+  }
+  int i = 0;
+  for (; i + 4 <= n; i += 4) std::memcpy(dst + i, src + i, 4 * sizeof(Real));
+  switch (n - i) {  // (no loop: a copy loop would be turned into the call again)
+    case 3: dst[i + 2] = src[i + 2]; [[fallthrough]];
+    case 2: dst[i + 1] = src[i + 1]; [[fallthrough]];
+    case 1: dst[i] = src[i]; [[fallthrough]];
+    default: break;
+  }
+}
+}  // namespace farray_detail
+
+namespace farray_detail {
 /// std::allocator, except that an element made without a value (a vector's resize) is
 /// default-initialized, which for a double leaves it as it is: FArray::reshapeScratch
 /// grows an array without writing it. Elements made from a value (assign, copies) are
@@ -275,17 +297,33 @@ class FArray {
   void setVal(Real x) { std::fill(data_.begin(), data_.end(), x); }
   void setVal(Real x, const Box<D>& region, int n0, int nc) {
     View v = view();
-    forEachCell(region & box_, [&](int i, int j, int k) {
-      for (int n = n0; n < n0 + nc; ++n) v(i, j, k, n) = x;
-    });
+    const Box<D> r = region & box_;
+    if (r.empty()) return;
+    int lo[3], hi[3];
+    boxBounds3(r, lo, hi);
+    const int nx = hi[0] - lo[0] + 1;
+    for (int n = n0; n < n0 + nc; ++n)  // (row by row)
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j) std::fill_n(v.rowAt(lo[0], j, k, n), nx, x);
   }
-  /// Copies components [sc, sc+nc) of `src` on `region` into [dc, dc+nc) here.
+  /// Copies components [sc, sc+nc) of `src` on `region` into [dc, dc+nc) here (row by
+  /// row: the shells and slabs copied are often a few cells wide, farray_detail::copyRow).
   void copy(const FArray& src, const Box<D>& region, int sc, int dc, int nc) {
     View d = view();
     ConstView s = src.view();
     const Box<D> r = region & box_ & src.box();
+    if (r.empty()) return;
+    if (&src == this) {  // (within one array: cell by cell, as the rows may overlap)
+      for (int n = 0; n < nc; ++n)
+        forEachCell(r, [&](int i, int j, int k) { d(i, j, k, dc + n) = s(i, j, k, sc + n); });
+      return;
+    }
+    int lo[3], hi[3];
+    boxBounds3(r, lo, hi);
+    const int nx = hi[0] - lo[0] + 1;
     for (int n = 0; n < nc; ++n)
-      forEachCell(r, [&](int i, int j, int k) { d(i, j, k, dc + n) = s(i, j, k, sc + n); });
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j) farray_detail::copyRow(s.rowAt(lo[0], j, k, sc + n), nx, d.rowAt(lo[0], j, k, dc + n));
   }
 
   /// Linear index of (p, n) in the storage (the views' strides).

@@ -38,24 +38,7 @@ const Copier<D>& LevelData<D>::copier() const {
 }
 
 namespace detail {
-/// Copies the n values of a row: short rows (the ghost slabs normal to x are a few
-/// cells wide) by fixed-size moves, not a call of memmove per row, whose overhead is
-/// several times the copy there; long rows by memcpy. (The source and destination never
-/// overlap: distinct arrays, or a buffer.)
-inline void copyRow(const Real* __restrict src, int n, Real* __restrict dst) {
-  if (n > 16) {
-    std::memcpy(dst, src, static_cast<std::size_t>(n) * sizeof(Real));
-    return;
-  }
-  int i = 0;
-  for (; i + 4 <= n; i += 4) std::memcpy(dst + i, src + i, 4 * sizeof(Real));
-  switch (n - i) {  // (no loop: a copy loop would be turned into the call again)
-    case 3: dst[i + 2] = src[i + 2]; [[fallthrough]];
-    case 2: dst[i + 1] = src[i + 1]; [[fallthrough]];
-    case 1: dst[i] = src[i]; [[fallthrough]];
-    default: break;
-  }
-}
+using farray_detail::copyRow;  // (FArray.hpp)
 /// Packs components [c0, c0+nc) of `src` on `region` (component-major, i fastest).
 template <int D>
 inline Real* pack(const FArray<D>& src, const Box<D>& region, int c0, int nc, Real* out) {
