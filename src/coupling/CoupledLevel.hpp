@@ -378,6 +378,15 @@ class CoupledLevel {
   std::vector<int> filled_;  ///< per local box: the phase that fills it within filledMargin_, or −1
   std::vector<int> pure_;    ///< per local box: the phase that fills it within pureMargin_, or −1
   std::vector<char> filledBoxFlags_;  ///< per local box: filled_ ≥ 0 (the VOF's still boxes; no planes there)
+  /// Per local box, findPureBoxes' counts of the tiles it meets (per tile and phase, the
+  /// cells where Λ ≠ 1 or another phase's Λ ≠ 0), kept for the boxes whose fractions
+  /// the step leaves alone (the filled ones).
+  std::vector<std::vector<long>> boxTileCounts_;
+  /// Per phase, per local box: the phase that filled the box when extendPhases last set
+  /// its classes (kept while the same phase fills it), kClsNotKept, or kClsVacuum (a
+  /// vacuum's, absent once and for all).
+  std::vector<std::vector<int>> clsKept_;
+  static constexpr int kClsNotKept = -1, kClsVacuum = -2;
   /// filled_ describes the fractions as they are: set by findPureBoxes and kept by the
   /// step (the VOF leaves a filled box's fractions alone), forgotten by the access for
   /// writing. The level's sums skip by it the boxes another phase fills (Λ_a = 0 there).

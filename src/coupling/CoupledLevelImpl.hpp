@@ -231,20 +231,30 @@ std::vector<Real> CoupledLevel<D>::totals(int a) const {
       continue;
     }
     const ConstView u = m->U()[l].constView(), L = frac_[l].constView();
-    // Row by row, each cell's components in turn (the order of the sums as cell by cell).
+    // Row by row, a component at a time, into kLanes partial sums (lane i mod kLanes of
+    // each row), added in lane order at the box's end: vectorizable, and the same sums
+    // for a box wherever it lies (rank and layout invariance hold box by box). A cell
+    // without the phase adds an exact 0 (its state is not read: a select, not 0 × U).
+    constexpr int kLanes = 8;
+    std::vector<std::array<Real, kLanes>> acc(static_cast<std::size_t>(nc));
+    for (auto& x : acc) x.fill(0);
     int lo[3], hi[3];
     boxBounds3(frac_.validBox(l), lo, hi);
     const int n = hi[0] - lo[0] + 1;
-    std::vector<const Real*> row(static_cast<std::size_t>(nc));
     for (int k = lo[2]; k <= hi[2]; ++k)
       for (int j = lo[1]; j <= hi[1]; ++j) {
-        const Real* Lr = L.rowAt(lo[0], j, k, a);
-        for (int c = 0; c < nc; ++c) row[c] = u.rowAt(lo[0], j, k, c);
-        for (int i = 0; i < n; ++i) {
-          if (Lr[i] == 0) continue;
-          for (int c = 0; c < nc; ++c) s[c] += Lr[i] * row[c][i];
+        const Real* __restrict Lr = L.rowAt(lo[0], j, k, a);
+        for (int c = 0; c < nc; ++c) {
+          const Real* __restrict ur = u.rowAt(lo[0], j, k, c);
+          Real* __restrict sc = acc[static_cast<std::size_t>(c)].data();
+          int i = 0;
+          for (; i + kLanes <= n; i += kLanes)
+            for (int q = 0; q < kLanes; ++q) sc[q] += Lr[i + q] != 0 ? Lr[i + q] * ur[i + q] : Real(0);
+          for (int q = 0; i + q < n; ++q) sc[q] += Lr[i + q] != 0 ? Lr[i + q] * ur[i + q] : Real(0);
         }
       }
+    for (int c = 0; c < nc; ++c)
+      for (int q = 0; q < kLanes; ++q) s[c] += acc[static_cast<std::size_t>(c)][static_cast<std::size_t>(q)];
     vals.push_back(std::move(s));
   }
   std::vector<Real> t = mpi::orderedSum(ids, vals, layout_.size(), nc);

@@ -32,37 +32,69 @@ void CoupledLevel<D>::findPureBoxes() {
   };
   std::vector<long> notFull(static_cast<std::size_t>(tiles * N), 0);
   std::vector<int> nonzero;  // per cell of a row: how many phases have Λ ≠ 0
+  boxTileCounts_.resize(static_cast<std::size_t>(frac_.numLocal()));
   for (int l = 0; l < frac_.numLocal(); ++l) {
-    const ConstView L = frac_[l].constView();
-    // Row by row (the row's tiles differ along x only), a phase at a time, each row
-    // segment of one tile counted at once.
-    int lo[3], hi[3];
-    boxBounds3(frac_.validBox(l), lo, hi);
-    const int n = hi[0] - lo[0] + 1, x0 = lo[0] - dom.lo(0);
-    nonzero.resize(static_cast<std::size_t>(n));
-    for (int k = lo[2]; k <= hi[2]; ++k)
-      for (int j = lo[1]; j <= hi[1]; ++j) {
-        const int idx[3] = {lo[0], j, k};
-        std::array<long, D> t{};
-        for (int d = 1; d < D; ++d) t[d] = (idx[d] - dom.lo(d)) / T;
-        long* base = &notFull[static_cast<std::size_t>(tileIndex(t) * N)];
-        int* nz = nonzero.data();
-        for (int i = 0; i < n; ++i) nz[i] = 0;
-        for (int q = 0; q < N; ++q) {
-          const Real* __restrict r = L.rowAt(lo[0], j, k, q);
-          for (int i = 0; i < n; ++i) nz[i] += r[i] != 0;
-        }
-        for (int q = 0; q < N; ++q) {
-          const Real* __restrict r = L.rowAt(lo[0], j, k, q);
-          for (int s0 = 0; s0 < n;) {
-            const int tile = (x0 + s0) / T, s1 = std::min(n, (tile + 1) * T - x0);
-            long count = 0;
-            for (int i = s0; i < s1; ++i) count += !(r[i] == 1 && nz[i] == 1);
-            base[static_cast<std::ptrdiff_t>(tile) * N + q] += count;
-            s0 = s1;
+    const Box<D>& vb = frac_.validBox(l);
+    // The tiles the box meets (t0 … t0 + ln − 1 per direction) and its counts of them.
+    std::array<long, D> t0{}, ln{}, ls{};
+    long nloc = 1;
+    for (int d = 0; d < D; ++d) {
+      t0[d] = (vb.lo(d) - dom.lo(d)) / T;
+      ln[d] = (vb.hi(d) - dom.lo(d)) / T - t0[d] + 1;
+      ls[d] = nloc;
+      nloc *= ln[d];
+    }
+    std::vector<long>& cnt = boxTileCounts_[static_cast<std::size_t>(l)];
+    // A box one phase filled at the last count keeps its counts while the fractions have
+    // not been written since (filledValid_): the step leaves its fractions as they are
+    // (the VOF skips it), so the counts are those it would give again.
+    const bool kept = filledValid_ && static_cast<std::size_t>(l) < filled_.size() && filled_[l] >= 0 &&
+                      cnt.size() == static_cast<std::size_t>(nloc * N);
+    if (!kept) {
+      cnt.assign(static_cast<std::size_t>(nloc * N), 0);
+      const ConstView L = frac_[l].constView();
+      // Row by row (the row's tiles differ along x only), a phase at a time, each row
+      // segment of one tile counted at once.
+      int lo[3], hi[3];
+      boxBounds3(vb, lo, hi);
+      const int n = hi[0] - lo[0] + 1, x0 = lo[0] - dom.lo(0);
+      nonzero.resize(static_cast<std::size_t>(n));
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j) {
+          const int idx[3] = {lo[0], j, k};
+          long rowTile = 0;  // the local tile of the row's first cell
+          for (int d = 1; d < D; ++d) rowTile += ((idx[d] - dom.lo(d)) / T - t0[d]) * ls[d];
+          long* base = &cnt[static_cast<std::size_t>(rowTile * N)];
+          int* nz = nonzero.data();
+          for (int i = 0; i < n; ++i) nz[i] = 0;
+          for (int q = 0; q < N; ++q) {
+            const Real* __restrict r = L.rowAt(lo[0], j, k, q);
+            for (int i = 0; i < n; ++i) nz[i] += r[i] != 0;
+          }
+          for (int q = 0; q < N; ++q) {
+            const Real* __restrict r = L.rowAt(lo[0], j, k, q);
+            for (int s0 = 0; s0 < n;) {
+              const int tile = (x0 + s0) / T, s1 = std::min(n, (tile + 1) * T - x0);
+              long count = 0;
+              for (int i = s0; i < s1; ++i) count += !(r[i] == 1 && nz[i] == 1);
+              base[static_cast<std::ptrdiff_t>(tile - t0[0]) * N + q] += count;
+              s0 = s1;
+            }
           }
         }
+    }
+    // Into the level's counts (a tile several boxes meet sums theirs).
+    for (long t = 0; t < nloc; ++t) {
+      std::array<long, D> g{};
+      long r = t;
+      for (int d = D - 1; d >= 0; --d) {
+        g[d] = t0[d] + r / ls[d];
+        r %= ls[d];
       }
+      long* to = &notFull[static_cast<std::size_t>(tileIndex(g) * N)];
+      const long* from = &cnt[static_cast<std::size_t>(t * N)];
+      for (int q = 0; q < N; ++q) to[q] += from[q];
+    }
   }
   mpi::allSumInts(notFull);
   // Step 2. A box is filled by phase a within a margin when Λ_a = 1 in every tile that
@@ -129,23 +161,45 @@ void CoupledLevel<D>::findPureBoxes() {
 
 template <int D>
 void CoupledLevel<D>::extendPhases() {
+  clsKept_.resize(static_cast<std::size_t>(numPhases()));
   for (int a = 0; a < numPhases(); ++a) {
     MaterialPhase<D>* m = phases_[a].material.get();
-    cls_[a].setVal(kAbsent);
-    if (!m) continue;
+    std::vector<int>& kept = clsKept_[static_cast<std::size_t>(a)];
+    kept.resize(static_cast<std::size_t>(frac_.numLocal()), kClsNotKept);
     for (int l = 0; l < frac_.numLocal(); ++l) {
       const Box<D>& vb = frac_.validBox(l);
+      int& k = kept[static_cast<std::size_t>(l)];
+      // A vacuum's classes are absent everywhere, for good (nothing writes them again); a
+      // box filled by the phase that filled it when its classes were last set keeps them
+      // (below).
+      if (!m) {
+        if (k != kClsVacuum) cls_[a][l].setVal(kAbsent);
+        k = kClsVacuum;
+        continue;
+      }
       if (filled_[l] >= 0) {
         // What extendStates gives in a filled box (no cell within two lacks its phase):
         // its phase present on the cells grown by 1, the others absent; nothing extended,
-        // so nothing to average or rescale.
+        // so nothing to average or rescale. Kept from the last step when the same phase
+        // filled the box then: its valid cells hold those classes (the exchanges write
+        // ghosts only); its ghosts are written again by the exchange below where they are
+        // read beyond the cells grown by 1 (a box with masks), and otherwise hold
+        // present on the cells grown by 1 (set so, or exchanged from cells full of the
+        // phase then and now) — for another phase, absent (a box another phase fills takes
+        // none of its exchanges).
+        if (k == filled_[l]) continue;
+        cls_[a][l].setVal(kAbsent);
         if (filled_[l] == a) cls_[a][l].setVal(kPresent, grow(vb, 1), 0, 1);
+        k = filled_[l];
         continue;
       }
+      k = kClsNotKept;
+      cls_[a][l].setVal(kAbsent);
       extendStates<D>(vb, componentView(frac_[l].constView(), a), m->U()[l].view(), cls_[a][l].view(),
                       m->extension());
       m->afterExtension(l, vb, cls_[a][l].constView());
     }
+    if (!m) continue;
     // The classes and the extended states of the neighbours' cells, and the physical
     // boundaries (the classes mirror as scalars), in the boxes whose CTU takes masks and
     // computes this phase (maskedPhaseBoxes): a pure box reads no class beyond its cells

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <initializer_list>
 #include <cmath>
 #include <limits>
@@ -233,9 +234,15 @@ TEST_CASE("coupled 2D: what the per-step checks rely on, with boxes one phase fi
   long wrong = 0, left = 0;
   Real smallest = 1;
   std::vector<Real> brute(fluid::kNumCons, 0.0);
+  // (The totals' documented order: per box and component, the cells of each row into
+  // eight partial sums by their column from the box's low end, modulo 8, added in lane
+  // order at the box's end; the boxes in order, one rank.)
+  constexpr int kLanes = 8;
   for (int l = 0; l < F.numLocal(); ++l) {
     const ConstView L = F[l].constView(), u = U[l].constView();
-    std::vector<Real> s(fluid::kNumCons, 0.0);
+    std::vector<std::array<Real, kLanes>> s(fluid::kNumCons);
+    for (auto& x : s) x.fill(0);
+    const int i0 = F.validBox(l).lo(0);
     forEachCell(F.validBox(l), [&](int i, int j, int) {
       for (int a = 0; a < 2; ++a)
         if (L(i, j, 0, a) > 0) smallest = std::min(smallest, L(i, j, 0, a));
@@ -244,16 +251,20 @@ TEST_CASE("coupled 2D: what the per-step checks rely on, with boxes one phase fi
         for (int m = 0; m < fluid::kNumCons; ++m) wrong += !(u(i, j, 0, m) == p.absent[m]);
         return;
       }
-      for (int m = 0; m < fluid::kNumCons; ++m) s[m] += L(i, j, 0, 0) * u(i, j, 0, m);
+      for (int m = 0; m < fluid::kNumCons; ++m) s[m][(i - i0) % kLanes] += L(i, j, 0, 0) * u(i, j, 0, m);
     });
-    for (int m = 0; m < fluid::kNumCons; ++m) brute[m] += s[m];  // boxes in order (one rank)
+    for (int m = 0; m < fluid::kNumCons; ++m) {
+      Real box = 0;
+      for (int q = 0; q < kLanes; ++q) box += s[m][q];
+      brute[m] += box;
+    }
   }
   for (Real& x : brute) x *= p.domain.cellVolume();
   CHECK(wrong == 0);
   CHECK(left > 16 * 16 * 2);  // the two vacuum boxes at least
   CHECK(left < (96 - 40) * 16);  // the gas has moved into the vacuum (it started on 40 columns)
-  // The skips change nothing: the totals and the smallest fraction are the brute force's,
-  // exactly (the same sums in the same order; a minimum).
+  // The skips change nothing: the totals and the smallest fraction are the brute force's
+  // over every cell of every box, exactly (the same sums in the same order; a minimum).
   const std::vector<Real> t = p.level->totals(0);
   for (int m = 0; m < fluid::kNumCons; ++m) CHECK(t[m] == brute[m]);
   CHECK(p.level->smallestFraction() == smallest);
