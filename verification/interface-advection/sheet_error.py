@@ -89,7 +89,10 @@ def dilate(mask, iterations):
 
 
 def read_run(run):
-    with open(os.path.join(run, "deck.resolved.toml"), "rb") as f:
+    path = os.path.join(run, "deck.resolved.toml")
+    if not os.path.isfile(path):
+        sys.exit(f"{run}: no deck.resolved.toml (not the output folder of a cesf run)")
+    with open(path, "rb") as f:
         deck = tomllib.load(f)
     vel = deck.get("advection", {}).get("velocity", {})
     if vel.get("kind") != "analytic" or vel.get("name") != "deformation":
