@@ -190,9 +190,7 @@ inline void copyRow(const Real* __restrict src, int n, Real* __restrict dst) {
     default: break;
   }
 }
-}  // namespace farray_detail
 
-namespace farray_detail {
 /// std::allocator, except that an element made without a value (a vector's resize) is
 /// default-initialized, which for a double leaves it as it is: FArray::reshapeScratch
 /// grows an array without writing it. Elements made from a value (assign, copies) are
@@ -323,7 +321,8 @@ class FArray {
     const int nx = hi[0] - lo[0] + 1;
     for (int n = 0; n < nc; ++n)
       for (int k = lo[2]; k <= hi[2]; ++k)
-        for (int j = lo[1]; j <= hi[1]; ++j) farray_detail::copyRow(s.rowAt(lo[0], j, k, sc + n), nx, d.rowAt(lo[0], j, k, dc + n));
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          farray_detail::copyRow(s.rowAt(lo[0], j, k, sc + n), nx, d.rowAt(lo[0], j, k, dc + n));
   }
 
   /// Linear index of (p, n) in the storage (the views' strides).

@@ -158,16 +158,17 @@ def main():
             kc, jc, ic = cells
             return np.array([lo[0] + (ic + 0.5) * dx[0], lo[1] + (jc + 0.5) * dx[1], lo[2] + (kc + 0.5) * dx[2]])
         # The band: the cells with Λ > 0 and those within 4 cells of them whose centre's
-        # pre-image is inside the sphere, grown by 2.
-        near = dilate(lam > 0, 4)
-        seed = lam > 0
-        _, r_c = cone_angle(pre_image(centres(np.nonzero(near)), t, period, a.steps), centre, axis)
-        seed[near] |= r_c < radius
-        band = dilate(seed, 2)
+        # pre-image is inside the sphere, grown by 2 — within 6 cells of Λ > 0, where the
+        # centres are traced back once (their radius picks the band, their angle its cones).
+        reach = dilate(lam > 0, 6)
+        ang_c = np.full(N, np.nan)
+        r_c = np.full(N, np.inf)
+        ang_c[reach], r_c[reach] = cone_angle(pre_image(centres(np.nonzero(reach)), t, period, a.steps), centre, axis)
+        band = dilate((lam > 0) | (dilate(lam > 0, 4) & (r_c < radius)), 2)
         cells = np.nonzero(band)
         ex = exact_fractions(cells, N, lo, dx, t, period, centre, radius, a.samples, a.steps)
         num = lam[band]
-        ang = cone_angle(pre_image(centres(cells), t, period, a.steps), centre, axis)[0]
+        ang = ang_c[band]
         e = num - ex
         res = {"plotfile": os.path.basename(path), "time": t, "L1": float(np.abs(e).sum() * V),
                "exact_volume": float(ex.sum() * V), "volume": float(lam.sum() * V), "cones": []}
